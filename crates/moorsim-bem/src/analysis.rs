@@ -18,7 +18,7 @@
 //!
 //! The damping from the far field (energy flux; Newman 1977 §6.18) is
 //! B_kj^far = (ρωK/4π) Re ∫₀^{2π} H_k H_j* dθ with the Kochin functions of
-//! [`crate::solver::kochin_deep`].
+//! [`crate::solver::KochinOperator`].
 
 use std::f64::consts::PI;
 
@@ -29,8 +29,8 @@ use num_complex::Complex64;
 use crate::body::BemBody;
 use crate::drift;
 use crate::solver::{
-    FieldSolution, FreeSurface, SolverSettings, assemble, incident_deep, kochin_derivative_deep,
-    kochin_derivative_matrix_deep, potential_at_points, solve,
+    FieldSolution, Formulation, FreeSurface, KochinOperator, SolverSettings, assemble, incident_deep,
+    potential_at_points, solve,
 };
 
 type C = Complex64;
@@ -204,6 +204,13 @@ pub fn solve_frequency(body: &BemBody, spec: &AnalysisSpec, omega: f64) -> Resul
         ),
     };
     let mut settings = spec.settings;
+    if settings.formulation == Formulation::Potential && spec.near_field_drift {
+        return Err(Error::invalid(
+            "formulation",
+            "near-field drift needs the fluid velocity on the body, which only the source formulation gives; \
+             use formulation = \"source\" or drop \"near_field\" from drift",
+        ));
+    }
     settings.velocities = spec.near_field_drift;
     let inf = assemble(body, fs, &settings);
     let nb = spec.headings_deg.len();
@@ -245,15 +252,11 @@ pub fn solve_frequency(body: &BemBody, spec: &AnalysisSpec, omega: f64) -> Resul
     }
     // far-field damping from Kochin functions
     let angles = kochin_angles_rad(KOCHIN_SAMPLES);
-    let (kochin, kochin_d) = {
-        let e = crate::solver::kochin_matrix(body, k, depth, &angles);
-        let nf = body.elements.len();
-        let s = faer::Mat::<C>::from_fn(nf, sol.sigma.len(), |j, p| sol.sigma[p][j]);
-        let d = spec
-            .far_field_drift
-            .then(|| crate::iterative::par_matmul(&kochin_derivative_matrix_deep(body, k, &angles, &e), &s));
-        (crate::iterative::par_matmul(&e, &s), d)
-    };
+    let with_dipole = sol.dipole.is_some();
+    let kochin = KochinOperator::new(body, k, depth, &angles, with_dipole, false).apply(&sol);
+    let kochin_d = spec
+        .far_field_drift
+        .then(|| KochinOperator::new(body, k, depth, &angles, with_dipole, true).apply(&sol));
     let h_rad: Vec<Vec<C>> = (0..6)
         .map(|j| (0..KOCHIN_SAMPLES).map(|t| kochin[(t, j)]).collect())
         .collect();
@@ -347,22 +350,25 @@ pub fn solve_frequency(body: &BemBody, spec: &AnalysisSpec, omega: f64) -> Resul
             .collect();
         kochin_total.push(h);
     }
-    // total disturbance Kochin function in the incident direction
-    let kochin_beta: Vec<C> = spec
-        .headings_deg
-        .iter()
-        .enumerate()
-        .map(|(ib, b)| {
-            let beta = b.to_radians();
-            let mut v = crate::solver::kochin(body, &sol.sigma[6 + ib], k, depth, beta);
-            for j in 0..6 {
-                v += C::new(0.0, omega)
-                    * rao[ib][j]
-                    * crate::solver::kochin(body, &sol.sigma[j], k, depth, beta);
-            }
-            v
-        })
-        .collect();
+    // total disturbance Kochin function (and dH/dθ) in the incident direction
+    let at_beta = |derivative: bool| -> Vec<C> {
+        let betas: Vec<f64> = spec.headings_deg.iter().map(|b| b.to_radians()).collect();
+        let h = KochinOperator::new(body, k, depth, &betas, with_dipole, derivative).apply(&sol);
+        (0..nb)
+            .map(|ib| {
+                h[(ib, 6 + ib)]
+                    + (0..6)
+                        .map(|j| C::new(0.0, omega) * rao[ib][j] * h[(ib, j)])
+                        .sum::<C>()
+            })
+            .collect()
+    };
+    let kochin_beta = at_beta(false);
+    let kochin_d_beta = if spec.far_field_drift {
+        at_beta(true)
+    } else {
+        Vec::new()
+    };
     let drift_far_field = kochin_d.as_ref().map(|kd| {
         spec.headings_deg
             .iter()
@@ -374,10 +380,7 @@ pub fn solve_frequency(body: &BemBody, spec: &AnalysisSpec, omega: f64) -> Resul
                 let hd: Vec<C> = (0..KOCHIN_SAMPLES)
                     .map(|t| kd[(t, 6 + ib)] + (0..6).map(|j| iw * xi[j] * kd[(t, j)]).sum::<C>())
                     .collect();
-                let hd_beta = kochin_derivative_deep(body, &sol.sigma[6 + ib], k, beta)
-                    + (0..6)
-                        .map(|j| iw * xi[j] * kochin_derivative_deep(body, &sol.sigma[j], k, beta))
-                        .sum::<C>();
+                let hd_beta = kochin_d_beta[ib];
                 let mut f = drift::far_field_deep(&kochin_total[ib], kochin_beta[ib], beta, rho, omega, k);
                 f[5] =
                     drift::far_field_yaw_deep(&kochin_total[ib], &hd, hd_beta, rho, omega, k, water.g_m_s2);

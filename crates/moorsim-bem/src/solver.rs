@@ -105,6 +105,21 @@ pub struct SolverSettings {
     /// Rankine integrals of near panels) in the force integrals instead of the
     /// centroid value.
     pub panel_averaged_potential: bool,
+    /// The boundary integral equation solved ([`Formulation`]).
+    pub formulation: Formulation,
+}
+
+/// The boundary integral equation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Formulation {
+    /// Source distribution ("indirect" method): σ/2 + ∫σ ∂Γ/∂n_x = V_n, then φ = ∫σΓ.
+    /// Gives the velocity on the body (near-field drift) and supports the lid.
+    #[default]
+    Source,
+    /// Green's second identity ("direct" method, as WAMIT's low-order method):
+    /// φ/2 + ⨍φ ∂Γ/∂n_ξ = ∫ V_n Γ, solved for the potential itself. Forces
+    /// converge faster with the mesh (module docs); no body velocities, no lid.
+    Potential,
 }
 
 impl Default for SolverSettings {
@@ -116,14 +131,19 @@ impl Default for SolverSettings {
             velocities: true,
             wave_quadrature_points: 4,
             panel_averaged_potential: true,
+            formulation: Formulation::Source,
         }
     }
 }
 
 /// Assembled influence matrices of one frequency, per parity.
 pub struct Influence {
-    /// (1/2 or −1/2 on the diagonal) + normal-derivative matrix, per parity.
-    pub normal: Vec<Mat<C>>,
+    /// The system matrix per parity: ½I (−½ on lid rows) + the normal-derivative
+    /// matrix ∫∂Γ/∂n_x (source formulation) or ½I + the normal-dipole matrix
+    /// ⨍∂Γ/∂n_ξ (potential formulation).
+    pub system: Vec<Mat<C>>,
+    /// The formulation `system` belongs to.
+    pub formulation: Formulation,
     /// Potential matrix, per parity.
     pub potential: Vec<Mat<C>>,
     /// Gradient matrices (x, y, z), per parity, if requested.
@@ -132,8 +152,18 @@ pub struct Influence {
     pub iterative_min_unknowns: usize,
 }
 
-/// Kernel of one source panel at one field point: (−1/4π)∫∫G dS split into
-/// its Rankine (real) and wave parts, and its gradient.
+/// Kernel of one source panel at one field point x: the potential
+/// (−1/4π)∫∫G dS split into its Rankine (real) and wave parts, its gradient
+/// with respect to the field point x, and its gradient with respect to the
+/// source point ξ (integrated over the panel), from which the normal-dipole
+/// influence n_ξ·∇_ξ of the potential formulation follows.
+struct KernelValue {
+    rankine: f64,
+    wave: C,
+    grad_field: [C; 3],
+    grad_source: [C; 3],
+}
+
 #[inline]
 fn kernel(
     x: [f64; 3],
@@ -143,33 +173,31 @@ fn kernel(
     fs: FreeSurface,
     settings: &SolverSettings,
     precomputed_wave: Option<&deep::WavePart>,
-) -> (f64, C, [C; 3]) {
+) -> KernelValue {
     let c = p.centroid;
     let near = settings.near_field_ratio * p.radius;
     let exact = settings.exact_ratio * p.radius;
-    // direct 1/r
+    // direct 1/r: ∇_ξ = −∇_x
     let r = norm(sub(x, c));
     let (phi_r, g_r) = rankine_tiered(p, gauss, x, r, self_panel, exact, near);
-    // image 1/r' (field point reflected in z = 0)
+    // image 1/r' (field point reflected in z = 0): computed at the reflected
+    // point x′, so ∇_ξ = −∇_x′ and ∇_x = ∇_x′ with z reversed
     let xi = [x[0], x[1], -x[2]];
     let ri = norm(sub(xi, c));
-    let (phi_i, mut g_i) = rankine_tiered(p, gauss, xi, ri, false, exact, near);
+    let (phi_i, g_i) = rankine_tiered(p, gauss, xi, ri, false, exact, near);
     let wave_points = settings.wave_quadrature_points;
-    g_i[2] = -g_i[2];
     let sign = if fs == FreeSurface::InfiniteFrequency {
         -1.0
     } else {
         1.0
     };
     let f = -1.0 / (4.0 * PI);
-    // bed image 1/r₂ (field point reflected in z = −h)
+    // bed image 1/r₂ (field point reflected in z = −h), same rule as the image
     let (phi_b, g_b) = match fs.depth_m() {
         Some(h) => {
             let xb = [x[0], x[1], -2.0 * h - x[2]];
             let rb = norm(sub(xb, c));
-            let (pb, mut gb) = rankine_tiered(p, gauss, xb, rb, false, exact, near);
-            gb[2] = -gb[2];
-            (pb, gb)
+            rankine_tiered(p, gauss, xb, rb, false, exact, near)
         }
         None => (0.0, [0.0; 3]),
     };
@@ -178,12 +206,18 @@ fn kernel(
     let mut grad = [
         C::new(f * (g_r[0] + sign * g_i[0] + g_b[0]), 0.0),
         C::new(f * (g_r[1] + sign * g_i[1] + g_b[1]), 0.0),
-        C::new(f * (g_r[2] + sign * g_i[2] + g_b[2]), 0.0),
+        C::new(f * (g_r[2] - sign * g_i[2] - g_b[2]), 0.0),
+    ];
+    let mut grad_src = [
+        C::new(-f * (g_r[0] + sign * g_i[0] + g_b[0]), 0.0),
+        C::new(-f * (g_r[1] + sign * g_i[1] + g_b[1]), 0.0),
+        C::new(-f * (g_r[2] + sign * g_i[2] + g_b[2]), 0.0),
     ];
     if let FreeSurface::Deep {
         wave_number_rad_m, ..
     } = fs
     {
+        // G_w(R, z + ζ): ∇_ξ has the horizontal part of −∇_x and ∂/∂ζ = ∂/∂z
         let mut add = |q: [f64; 3], weight: f64| {
             let dq = sub(x, q);
             let rh = (dq[0] * dq[0] + dq[1] * dq[1]).sqrt();
@@ -195,10 +229,15 @@ fn kernel(
             let s = f * weight;
             phi += w.g * s;
             if rh > 0.0 {
-                grad[0] += w.dg_dr * (s * dq[0] / rh);
-                grad[1] += w.dg_dr * (s * dq[1] / rh);
+                let gx = w.dg_dr * (s * dq[0] / rh);
+                let gy = w.dg_dr * (s * dq[1] / rh);
+                grad[0] += gx;
+                grad[1] += gy;
+                grad_src[0] -= gx;
+                grad_src[1] -= gy;
             }
             grad[2] += w.dg_dv * s;
+            grad_src[2] += w.dg_dv * s;
         };
         if wave_points > 1 && ri < near {
             for &(q, w) in gauss {
@@ -221,10 +260,15 @@ fn kernel(
             let s = f * weight;
             phi += w.g * s;
             if rh > 0.0 {
-                grad[0] += w.dg_dr * (s * dq[0] / rh);
-                grad[1] += w.dg_dr * (s * dq[1] / rh);
+                let gx = w.dg_dr * (s * dq[0] / rh);
+                let gy = w.dg_dr * (s * dq[1] / rh);
+                grad[0] += gx;
+                grad[1] += gy;
+                grad_src[0] -= gx;
+                grad_src[1] -= gy;
             }
             grad[2] += w.dg_dz * s;
+            grad_src[2] += w.dg_dzeta * s;
         };
         if wave_points > 1
             && (ri < near || phi_b != 0.0 && norm(sub([x[0], x[1], -2.0 * depth_m - x[2]], c)) < near)
@@ -236,7 +280,12 @@ fn kernel(
             add(c, p.area);
         }
     }
-    (phi_rankine, phi, grad)
+    KernelValue {
+        rankine: phi_rankine,
+        wave: phi,
+        grad_field: grad,
+        grad_source: grad_src,
+    }
 }
 
 /// ∫∫ 1/|x − ξ| dS over panel `p` and its gradient with respect to x, at
@@ -355,7 +404,8 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
     let ne = body.n_elements();
     let np = body.n_parities();
     let nimg = body.images.len();
-    let want_grad = settings.velocities;
+    let potential_formulation = settings.formulation == Formulation::Potential;
+    let want_grad = settings.velocities && !potential_formulation;
     let gauss: Vec<[([f64; 3], f64); 4]> = body.elements.iter().map(|e| gauss_points_2x2(&e.flat)).collect();
     // One parallel task per stored source element e: column e of every matrix,
     // laid out in `data` as [e][parity p][matrix k][collocation row i] with the
@@ -421,8 +471,9 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
                     let v = &w[a][b - a - 1];
                     v.g.re.is_finite().then_some(v)
                 });
-                let (mut rankine, wave, g) = kernel(x, is_self, src, &gauss[j], fs, settings, pre);
-                if settings.panel_averaged_potential {
+                let kv = kernel(x, is_self, src, &gauss[j], fs, settings, pre);
+                let (mut rankine, wave, g) = (kv.rankine, kv.wave, kv.grad_field);
+                if settings.panel_averaged_potential && !potential_formulation {
                     // Rankine potential averaged over the collocation panel (2×2 Gauss)
                     // instead of its centroid value, for near source panels.
                     let r = norm(sub(x, src.centroid));
@@ -431,7 +482,14 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
                     }
                 }
                 let phi = wave + rankine;
-                let dn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+                let dn = if potential_formulation {
+                    // normal dipole on the source panel: n_ξ · ∇_ξ
+                    let ns = src.normal;
+                    let gs = kv.grad_source;
+                    gs[0] * ns[0] + gs[1] * ns[1] + gs[2] * ns[2]
+                } else {
+                    g[0] * n[0] + g[1] * n[1] + g[2] * n[2]
+                };
                 for p in 0..np {
                     let s = body.parity_sign(p, m);
                     let base = p * nmat * ne + i;
@@ -466,11 +524,12 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
         });
         m
     };
-    let normal = (0..np).map(|p| take(p, 0)).collect();
+    let system = (0..np).map(|p| take(p, 0)).collect();
     let potential = (0..np).map(|p| take(p, 1)).collect();
     let gradient = want_grad.then(|| (0..np).map(|p| std::array::from_fn(|k| take(p, 2 + k))).collect());
     Influence {
-        normal,
+        system,
+        formulation: settings.formulation,
         potential,
         gradient,
         iterative_min_unknowns: settings.iterative_min_unknowns,
@@ -496,8 +555,8 @@ pub fn potential_at_points(
                 .iter()
                 .zip(&gauss)
                 .map(|(el, g)| {
-                    let (rankine, wave, _) = kernel(x, false, &el.flat, g, fs, settings, None);
-                    wave + rankine
+                    let kv = kernel(x, false, &el.flat, g, fs, settings, None);
+                    kv.wave + kv.rankine
                 })
                 .collect()
         })
@@ -515,8 +574,13 @@ pub fn potential_at_points(
 /// The solution of several boundary-value problems on the full surface.
 #[derive(Debug, Clone)]
 pub struct FieldSolution {
-    /// Source strength per full element (body and lid), per problem.
+    /// Single-layer density per full element (body and lid), per problem: the
+    /// source strength σ (source formulation) or the normal velocity ∂φ/∂n
+    /// (potential formulation, where φ = ∫ ∂φ/∂n Γ − ∫ φ ∂Γ/∂n_ξ).
     pub sigma: Vec<Vec<C>>,
+    /// Double-layer density per full element, per problem: φ itself in the
+    /// potential formulation (the representation above), None for sources.
+    pub dipole: Option<Vec<Vec<C>>>,
     /// Potential at the full elements' collocation points, per problem.
     pub potential: Vec<Vec<C>>,
     /// Fluid velocity (disturbance part) at the collocation points, per problem.
@@ -526,6 +590,14 @@ pub struct FieldSolution {
 /// Solve for the right-hand sides `rhs[k][J]` (normal velocity at full body
 /// element J; lid rows are set to 0 internally). One LU per parity.
 pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSolution> {
+    let potential_formulation = inf.formulation == Formulation::Potential;
+    if potential_formulation && body.n_elements() > body.n_body {
+        return Err(Error::invalid(
+            "formulation",
+            "the potential formulation does not support the irregular-frequency lid; \
+             use the source formulation or switch the lid off",
+        ));
+    }
     let ne = body.n_elements();
     let nimg = body.images.len();
     let nf = ne * nimg;
@@ -553,13 +625,19 @@ pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSol
             }
             s / nimg as f64
         });
+        // potential formulation: (½I + D) φ = S V_n
+        let b = if potential_formulation {
+            crate::iterative::par_matmul(&inf.potential[p], &b)
+        } else {
+            b
+        };
         let x = {
             let it = (ne >= inf.iterative_min_unknowns)
-                .then(|| crate::iterative::gmres_block(&inf.normal[p], &b, 1e-9, 60, 300))
+                .then(|| crate::iterative::gmres_block(&inf.system[p], &b, 1e-9, 60, 300))
                 .filter(|r| r.converged);
             match it {
                 Some(r) => r.x,
-                None => crate::iterative::faer_sequential(|| inf.normal[p].partial_piv_lu().solve(&b)),
+                None => crate::iterative::faer_sequential(|| inf.system[p].partial_piv_lu().solve(&b)),
             }
         };
         if !x
@@ -568,7 +646,11 @@ pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSol
         {
             return Err(Error::invalid("bem", "the boundary-integral system is singular"));
         }
-        let phi = crate::iterative::par_matmul(&inf.potential[p], &x);
+        let phi = if potential_formulation {
+            x.clone()
+        } else {
+            crate::iterative::par_matmul(&inf.potential[p], &x)
+        };
         let grad = inf.gradient.as_ref().map(|g| {
             let mut out: [Mat<C>; 3] = std::array::from_fn(|k| crate::iterative::par_matmul(&g[p][k], &x));
             for (e, el) in body.elements.iter().enumerate().take(body.n_body) {
@@ -588,7 +670,9 @@ pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSol
             for e in 0..ne {
                 let j = body.full_index(m, e);
                 for k in 0..nr {
-                    sigma[k][j] += x[(e, k)] * s;
+                    if !potential_formulation {
+                        sigma[k][j] += x[(e, k)] * s;
+                    }
                     potential[k][j] += phi[(e, k)] * s;
                     if let (Some(v), Some(g)) = (velocity.as_mut(), grad.as_ref()) {
                         let q = &mut v[k][j];
@@ -600,8 +684,15 @@ pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSol
             }
         }
     }
+    let dipole = if potential_formulation {
+        sigma = rhs.to_vec();
+        Some(potential.clone())
+    } else {
+        None
+    };
     Ok(FieldSolution {
         sigma,
+        dipole,
         potential,
         velocity,
     })
@@ -653,88 +744,98 @@ pub fn kochin_profile(k: f64, depth_m: Option<f64>, zeta: f64) -> f64 {
     }
 }
 
-/// The Kochin function of a source solution in deep water (`depth_m` None,
-/// [`kochin_deep`]) or depth h (profile [`kochin_profile`], `k` = k₀).
-pub fn kochin(body: &BemBody, sigma: &[C], k: f64, depth_m: Option<f64>, theta_rad: f64) -> C {
-    let (st, ct) = theta_rad.sin_cos();
-    let mut h = ZERO;
-    for (el, s) in body.elements.iter().zip(sigma) {
-        let c = el.flat.centroid;
-        h += s
-            * el.flat.area
-            * kochin_profile(k, depth_m, c[2])
-            * C::from_polar(1.0, k * (c[0] * ct + c[1] * st));
+/// d/dζ of [`kochin_profile`].
+fn kochin_profile_dz(k: f64, depth_m: Option<f64>, zeta: f64) -> f64 {
+    match depth_m {
+        None => k * (k * zeta).exp(),
+        Some(h) => {
+            let z = zeta.clamp(-h, 0.0);
+            k * (k * z).exp() * (1.0 - (-2.0 * k * (z + h)).exp()) / (1.0 + (-2.0 * k * h).exp())
+        }
     }
-    h
 }
 
-/// Kochin function H(θ) = Σ_J σ_J A_J e^{Kζ_J} e^{iK(ξ_J cos θ + η_J sin θ)} of a
-/// source solution (deep water): the far field is
-/// φ ~ (iK/2) √(2/(πKρ)) e^{iπ/4} e^{Kz} e^{−iKρ} H(θ).
-pub fn kochin_deep(body: &BemBody, sigma: &[C], k: f64, theta_rad: f64) -> C {
-    let (st, ct) = theta_rad.sin_cos();
-    let mut h = ZERO;
-    for (el, s) in body.elements.iter().zip(sigma) {
-        let c = el.flat.centroid;
-        h += s * el.flat.area * (k * c[2]).exp() * C::from_polar(1.0, k * (c[0] * ct + c[1] * st));
+/// Kochin functions H(θ) of solutions as matrix products,
+/// H(θ_t) = Σ_J E_tJ σ_J + Σ_J E^d_tJ μ_J with σ, μ the single- and
+/// double-layer densities of a [`FieldSolution`]:
+///
+/// ```text
+/// E_tJ   = A_J ψ_t(ξ_J),     E^d_tJ = −A_J ∂ψ_t/∂n (ξ_J),
+/// ψ_t(ξ) = Z(ζ) e^{ik(ξ cos θ_t + η sin θ_t)},
+/// ```
+///
+/// Z the vertical profile ([`kochin_profile`]: e^{Kζ} deep, cosh k₀(ζ+h)/cosh k₀h
+/// in depth h), so that in deep water the far field is
+/// φ ~ (iK/2) √(2/(πKρ)) e^{iπ/4} e^{Kz} e^{−iKρ} H(θ) for φ = ∫σΓ − ∫μ ∂Γ/∂n_ξ.
+/// With `derivative` the matrices of dH/dθ instead.
+pub struct KochinOperator {
+    single: Mat<C>,
+    dipole: Option<Mat<C>>,
+}
+
+impl KochinOperator {
+    /// The operator at `angles_rad`; the double-layer matrix only if `with_dipole`.
+    pub fn new(
+        body: &BemBody,
+        k: f64,
+        depth_m: Option<f64>,
+        angles_rad: &[f64],
+        with_dipole: bool,
+        derivative: bool,
+    ) -> Self {
+        let nf = body.elements.len();
+        let trig: Vec<(f64, f64)> = angles_rad.iter().map(|t| t.sin_cos()).collect();
+        // per element: [single; dipole] entries at every angle
+        let columns: Vec<Vec<(C, C)>> = body
+            .elements
+            .par_iter()
+            .map(|el| {
+                let c = el.flat.centroid;
+                let n = el.flat.normal;
+                let a = el.flat.area;
+                let z = kochin_profile(k, depth_m, c[2]);
+                let dz = kochin_profile_dz(k, depth_m, c[2]);
+                trig.iter()
+                    .map(|&(st, ct)| {
+                        let e = C::from_polar(1.0, k * (c[0] * ct + c[1] * st));
+                        let single = e * (a * z);
+                        // ∂ψ/∂n = (Z′ n_z + ik Z (n_x cos θ + n_y sin θ)) e^{...}
+                        let dpsi = e * C::new(dz * n[2], k * z * (n[0] * ct + n[1] * st));
+                        let dipole = -dpsi * a;
+                        if derivative {
+                            let dphase = C::new(0.0, k * (-c[0] * st + c[1] * ct));
+                            let ddpsi = e * C::new(0.0, k * z * (-n[0] * st + n[1] * ct));
+                            (single * dphase, dipole * dphase - ddpsi * a)
+                        } else {
+                            (single, dipole)
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let nt = angles_rad.len();
+        let single = Mat::from_fn(nt, nf, |t, j| columns[j][t].0);
+        let dipole = with_dipole.then(|| Mat::from_fn(nt, nf, |t, j| columns[j][t].1));
+        KochinOperator { single, dipole }
     }
-    h
+
+    /// H (angles × problems) of every problem of `sol`.
+    pub fn apply(&self, sol: &FieldSolution) -> Mat<C> {
+        let nf = self.single.ncols();
+        let s = Mat::<C>::from_fn(nf, sol.sigma.len(), |j, p| sol.sigma[p][j]);
+        let mut h = crate::iterative::par_matmul(&self.single, &s);
+        if let (Some(d), Some(mu)) = (self.dipole.as_ref(), sol.dipole.as_ref()) {
+            let m = Mat::<C>::from_fn(nf, mu.len(), |j, p| mu[p][j]);
+            h += crate::iterative::par_matmul(d, &m);
+        }
+        h
+    }
 }
 
 /// The matrix E (angles × full elements) with H(θ_t) = Σ_J E_tJ σ_J the
-/// Kochin function of [`kochin_deep`], so that the Kochin functions of all
-/// solutions are one matrix product.
-pub fn kochin_matrix_deep(body: &BemBody, k: f64, angles_rad: &[f64]) -> Mat<C> {
-    kochin_matrix(body, k, None, angles_rad)
-}
-
-/// [`kochin_matrix_deep`] with the profile of [`kochin_profile`].
+/// Kochin function of a source solution ([`KochinOperator`] without dipoles).
 pub fn kochin_matrix(body: &BemBody, k: f64, depth_m: Option<f64>, angles_rad: &[f64]) -> Mat<C> {
-    let nf = body.elements.len();
-    let amp: Vec<f64> = body
-        .elements
-        .iter()
-        .map(|el| el.flat.area * kochin_profile(k, depth_m, el.flat.centroid[2]))
-        .collect();
-    let trig: Vec<(f64, f64)> = angles_rad.iter().map(|t| t.sin_cos()).collect();
-    let columns: Vec<Vec<C>> = body
-        .elements
-        .par_iter()
-        .zip(amp.par_iter())
-        .map(|(el, &a)| {
-            let c = el.flat.centroid;
-            trig.iter()
-                .map(|&(st, ct)| C::from_polar(a, k * (c[0] * ct + c[1] * st)))
-                .collect()
-        })
-        .collect();
-    Mat::from_fn(angles_rad.len(), nf, |t, j| columns[j][t])
-}
-
-/// dH/dθ of [`kochin_deep`]: the matrix E′ with H′(θ_t) = Σ_J E′_tJ σ_J,
-/// E′_tJ = E_tJ · iK(−ξ_J sin θ_t + η_J cos θ_t).
-pub fn kochin_derivative_matrix_deep(body: &BemBody, k: f64, angles_rad: &[f64], e: &Mat<C>) -> Mat<C> {
-    let trig: Vec<(f64, f64)> = angles_rad.iter().map(|t| t.sin_cos()).collect();
-    Mat::from_fn(angles_rad.len(), body.elements.len(), |t, j| {
-        let c = body.elements[j].flat.centroid;
-        let (st, ct) = trig[t];
-        e[(t, j)] * C::new(0.0, k * (-c[0] * st + c[1] * ct))
-    })
-}
-
-/// dH/dθ of [`kochin_deep`] at one angle.
-pub fn kochin_derivative_deep(body: &BemBody, sigma: &[C], k: f64, theta_rad: f64) -> C {
-    let (st, ct) = theta_rad.sin_cos();
-    let mut h = ZERO;
-    for (el, s) in body.elements.iter().zip(sigma) {
-        let c = el.flat.centroid;
-        h += s
-            * el.flat.area
-            * (k * c[2]).exp()
-            * C::from_polar(1.0, k * (c[0] * ct + c[1] * st))
-            * C::new(0.0, k * (-c[0] * st + c[1] * ct));
-    }
-    h
+    KochinOperator::new(body, k, depth_m, angles_rad, false, false).single
 }
 
 /// Dot product helper for callers.

@@ -236,3 +236,53 @@ fn hulme_fine_mesh_and_energy_check() {
         }
     }
 }
+
+/// The potential (direct) formulation on about 1000 panels (64 × 16 = 1024,
+/// 256 stored): Hulme (1982) within the 2 % in heave and surge at
+/// KR = 0.5, 1 (heave also 2), and the energy check (B_ii from the pressure
+/// against the Kochin far field) within 1 %. Measured errors are printed and
+/// listed in docs/validation/bem.md; Capytaine 3.0's direct method on its own
+/// 576-panel hemisphere gives A11 −0.2 %, B11 −0.7 % at KR = 1 (same page).
+#[test]
+fn hulme_potential_formulation_on_1024_panels() {
+    let b = body(64, 16);
+    let vol = 2.0 / 3.0 * PI;
+    // (KR, [(DOF index, A Hulme, B Hulme)])
+    type Case = (f64, Vec<(usize, f64, f64)>);
+    let cases: [Case; 3] = [
+        (0.5, vec![(2, 0.5861, 0.3391), (0, 0.6439, 0.0987)]),
+        (1.0, vec![(2, 0.4284, 0.2484), (0, 0.5740, 0.3535)]),
+        (2.0, vec![(2, 0.3884, 0.1031)]),
+    ];
+    for (kr, dofs) in cases {
+        let omega = (kr * G).sqrt();
+        let mut s = spec(vec![omega], vec![180.0]);
+        s.near_field_drift = false;
+        s.settings.formulation = moorsim_bem::solver::Formulation::Potential;
+        let r = solve_frequency(&b, &s, omega).expect("solve");
+        for (i, a_ref, b_ref) in dofs {
+            let na = r.added_mass[i][i] / (RHO * vol);
+            let nb = r.damping[i][i] / (RHO * omega * vol);
+            let nbf = r.damping_far_field[i][i] / (RHO * omega * vol);
+            println!(
+                "potential formulation 1024 panels KR={kr} dof {}: A {na:.4} (Hulme {a_ref}, {:+.2} %) B {nb:.4} (Hulme {b_ref}, {:+.2} %) B far field {nbf:.4} (vs pressure {:+.2} %)",
+                i + 1,
+                100.0 * (na - a_ref) / a_ref,
+                100.0 * (nb - b_ref) / b_ref,
+                100.0 * (nbf - nb) / nb
+            );
+            assert!(
+                (na - a_ref).abs() < 0.02 * a_ref,
+                "A{i}{i} at KR={kr}: {na} vs {a_ref}"
+            );
+            assert!(
+                (nb - b_ref).abs() < 0.02 * b_ref,
+                "B{i}{i} at KR={kr}: {nb} vs {b_ref}"
+            );
+            assert!(
+                (nbf - nb).abs() < 0.01 * nb,
+                "energy check {i} at KR={kr}: {nbf} vs {nb}"
+            );
+        }
+    }
+}

@@ -11,6 +11,8 @@
 //! resolution): the tolerances are 0.5 % of the largest diagonal term. They
 //! differ in the quadrature of the wave part (Capytaine: one point per panel
 //! and its own tabulation) and in moorsim's panel-averaged potential.
+//! The potential formulation is compared with Capytaine's direct method the
+//! same way (second test).
 //! Our run uses both planes of symmetry (256 stored panels): the geometry is
 //! the same 1024-panel mesh.
 
@@ -21,8 +23,10 @@ use moorsim_bem::{BemBody, SolverSettings};
 use moorsim_core::{Water, WaterDepth};
 use moorsim_mesh::generators::hemisphere;
 
-fn reference() -> serde_json::Value {
-    serde_json::from_str(include_str!("data/capytaine_hemisphere_1024.json")).expect("reference json")
+use moorsim_bem::solver::Formulation;
+
+fn reference(text: &str) -> serde_json::Value {
+    serde_json::from_str(text).expect("reference json")
 }
 
 fn matrix(v: &serde_json::Value) -> Vec<Vec<f64>> {
@@ -41,7 +45,24 @@ fn matrix(v: &serde_json::Value) -> Vec<Vec<f64>> {
 
 #[test]
 fn hemisphere_matches_capytaine_on_the_same_mesh() {
-    let refv = reference();
+    compare(
+        &reference(include_str!("data/capytaine_hemisphere_1024.json")),
+        Formulation::Source,
+    );
+}
+
+/// The potential formulation against Capytaine's direct method
+/// (`BEMSolver(method="direct")`, `data/capytaine_hemisphere_1024_direct.json`):
+/// the same equation on the same mesh, same 0.5 % tolerance.
+#[test]
+fn potential_formulation_matches_capytaine_direct_on_the_same_mesh() {
+    compare(
+        &reference(include_str!("data/capytaine_hemisphere_1024_direct.json")),
+        Formulation::Potential,
+    );
+}
+
+fn compare(refv: &serde_json::Value, formulation: Formulation) {
     let omega = refv["omega_rad_s"].as_f64().expect("omega");
     let half = hemisphere(1.0, 64, 16, true).expect("mesh");
     let q = half
@@ -77,7 +98,10 @@ fn hemisphere_matches_capytaine_on_the_same_mesh() {
         far_field_drift: false,
         near_field_drift: false,
         limits: false,
-        settings: SolverSettings::default(),
+        settings: SolverSettings {
+            formulation,
+            ..SolverSettings::default()
+        },
     };
     let r = solve_frequency(&body, &spec, omega).expect("solve");
     let a_ref = matrix(&refv["added_mass"]);

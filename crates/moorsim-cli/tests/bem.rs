@@ -121,6 +121,16 @@ fn bad_input_gives_located_errors() {
         ),
         ("drift", CASE.replace("\"near_field\"]", "\"sideways\"]"), "drift"),
         (
+            "formulation",
+            CASE.replace("[analysis.bem]", "[analysis.bem]\nformulation = \"dipoles\""),
+            "analysis.bem.formulation",
+        ),
+        (
+            "potential-near-field",
+            CASE.replace("[analysis.bem]", "[analysis.bem]\nformulation = \"potential\""),
+            "analysis.bem.formulation",
+        ),
+        (
             "above",
             CASE.replace(
                 "type = \"hemisphere\", radius_m = 1.0,",
@@ -182,6 +192,8 @@ fn finite_depth_hemisphere_equals_deep_water_in_deep_enough_water() {
 fn finite_depth_cylinder_example_matches_maccamy_fuchs() {
     let (s, _) = common::run_example("bem-cylinder-finite-depth", "bem");
     let b = &s["load_cases"][0]["bem"];
+    // no lid, no near-field drift: "auto" takes the potential formulation
+    assert_eq!(b["formulation"].as_str(), Some("potential"));
     for (w, reference) in [57_347.40, 43_114.39, 17_716.24].into_iter().enumerate() {
         let re = b["excitation_re"][0][w][0].as_f64().expect("re");
         let im = b["excitation_im"][0][w][0].as_f64().expect("im");

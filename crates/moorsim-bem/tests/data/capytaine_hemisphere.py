@@ -1,7 +1,10 @@
 """Capytaine reference numbers and timing for the moorsim-bem comparison.
 
 Usage (capytaine from PyPI, 3.0.0 was used):
-    python capytaine_hemisphere.py MESH.gdf [repeats]
+    python capytaine_hemisphere.py MESH.gdf [repeats] [method]
+
+method: "indirect" (default, the source formulation) or "direct" (the
+potential formulation, Green's second identity).
 
 Solves, at KR = 1 (omega = sqrt(g) for R = 1 m, deep water, rho = 1025, g = 9.81),
 the 6 rigid-body radiation problems (rotation centre = the origin) and the
@@ -21,6 +24,7 @@ import capytaine as cpt
 
 mesh_file = sys.argv[1]
 repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 3
+method = sys.argv[3] if len(sys.argv) > 3 else "indirect"
 rho, g = 1025.0, 9.81
 omega = np.sqrt(1.0 * g)
 mesh = cpt.load_mesh(mesh_file, file_format="gdf")
@@ -39,7 +43,7 @@ def problems():
 
 best = None
 for _ in range(repeats):
-    solver = cpt.BEMSolver()  # fresh solver: no cached matrices between repeats
+    solver = cpt.BEMSolver(method=method)  # fresh solver: no cached matrices between repeats
     t0 = time.perf_counter()
     results = solver.solve_all(problems(), progress_bar=False)
     dt = time.perf_counter() - t0
@@ -68,6 +72,7 @@ for bdeg in headings:
 excitation = [np.conj(d + f) for d, f in zip(exc, fk_all)]
 out = {
     "capytaine_version": cpt.__version__,
+    "method": method,
     "mesh": mesh_file,
     "panels": int(mesh.nb_faces),
     "omega_rad_s": omega,

@@ -10,13 +10,14 @@ use anyhow::{Result, bail};
 use serde_json::{Map, Value, json};
 
 use moorsim_bem::analysis::{AnalysisSpec, run as run_bem};
+use moorsim_bem::solver::Formulation;
 use moorsim_bem::{BemBody, SolverSettings};
 use moorsim_core::WaterDepth;
 use moorsim_hydro::wamit;
 use moorsim_mesh::{Hydrostatics, MassProperties, Mesh, read_mesh};
 
 use super::build::{self, at, positive};
-use crate::case::schema_bem::{MeshSpec, OmegaSpec};
+use crate::case::schema_bem::{BemSpec, MeshSpec, OmegaSpec};
 use crate::case::{Case, LoadCase};
 use crate::output::{write_columns, write_json};
 use crate::plot::{LinePlot, Series};
@@ -218,6 +219,7 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
             None => SolverSettings::default().near_field_ratio,
         },
         velocities: near,
+        formulation: formulation(case, lc, spec, near)?,
         ..SolverSettings::default()
     };
     let aspec = AnalysisSpec {
@@ -461,9 +463,39 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
             "stiffness": hydro.stiffness,
         }),
     );
+    s.insert(
+        "formulation".into(),
+        json!(match settings.formulation {
+            Formulation::Potential => "potential",
+            Formulation::Source => "source",
+        }),
+    );
     s.insert("panel_count".into(), json!(n_full));
     s.insert("lid_panel_count".into(), json!(body.n_lid * body.images.len()));
     s.insert("solve_seconds".into(), json!(solve_seconds));
     write_json(&dir.join("bem_summary.json"), &Value::Object(s.clone()))?;
     Ok(Value::Object(s))
+}
+
+/// `formulation`: "auto" (default) takes the potential formulation unless the
+/// lid or near-field drift needs the source one.
+fn formulation(case: &Case, lc: &LoadCase, spec: &BemSpec, near_field_drift: bool) -> Result<Formulation> {
+    let key = "analysis.bem.formulation";
+    let needs_sources = spec.irregular_frequency_removal || near_field_drift;
+    match spec.formulation.as_deref().unwrap_or("auto") {
+        "auto" if needs_sources => Ok(Formulation::Source),
+        "auto" | "potential" if !needs_sources => Ok(Formulation::Potential),
+        "potential" => Err(case.key_error(
+            lc,
+            key,
+            "the potential formulation gives neither the body velocities of near-field drift nor the \
+             irregular-frequency lid: use \"source\" or \"auto\", or drop the lid and \"near_field\"",
+        )),
+        "source" => Ok(Formulation::Source),
+        other => Err(case.key_error(
+            lc,
+            key,
+            format!("unknown formulation `{other}`; use \"auto\", \"potential\" or \"source\""),
+        )),
+    }
 }

@@ -124,11 +124,13 @@ fn bad_hulls_are_clear_errors() {
     assert!(err.contains("analysis.strip") && err.contains("roll"), "{err}");
 }
 
-/// A box catamaran with the irregular-frequency lid: the cross-deck loads are
-/// in the summary and CSV files; in head seas (symmetric loading) the
-/// vertical shear at the centre plane is negligible (< 1e-3 of ρgA_w; the
-/// box sections with 24 panels give up to 2.5e-4), and
-/// beam seas give a splitting moment.
+/// A box catamaran with the irregular-frequency lid, at U = 0 and 2 m/s: the
+/// cross-deck loads of both speeds are in the summary (`cross_deck` = zero
+/// speed, `cross_deck_per_speed`), CSV files and plots; in head seas
+/// (symmetric loading) each hull carries itself, so the vertical shear at
+/// the centre plane vanishes to round-off at both speeds (bound 1e-9 of
+/// ρgA_w; the loads re-solve the motions with the same sections), and beam
+/// seas give a splitting moment.
 #[test]
 fn catamaran_cross_deck_loads_and_lid() {
     let cat = BOX_CASE
@@ -139,28 +141,32 @@ fn catamaran_cross_deck_loads_and_lid() {
         .replace(
             "roll_damping_ratio = 0.05",
             "roll_damping_ratio = 0.05\nirregular_frequency_removal = true",
-        );
+        )
+        .replace("speeds_m_s = [0.0]", "speeds_m_s = [0.0, 2.0]");
     let (ok, err, out) = run_box_case("catdeck", &cat, true);
     assert!(ok, "{err}");
     let s = summary(&out);
     let strip = &s["load_cases"][0]["strip"];
-    let cd = &strip["cross_deck"];
-    let shear = |h: usize, k: usize| cd["vertical_shear_n_per_m"][h][k].as_f64().expect("shear");
-    let moment = |h: usize, k: usize| cd["splitting_moment_n_m_per_m"][h][k].as_f64().expect("moment");
-    for k in 0..6 {
-        println!(
-            "box catamaran ω index {k}: vertical shear head {:.3e} beam {:.3e}; splitting moment head {:.3e} beam {:.3e}",
-            shear(0, k),
-            shear(1, k),
-            moment(0, k),
-            moment(1, k)
-        );
-        // by symmetry only the (direct − Haskind) diffraction difference is
-        // left in head seas; scale: the hydrostatic heave force ρgA_w of the
-        // two 40 m × 10 m hulls per unit amplitude
-        let rho_g_aw = 1025.0 * 9.81 * 800.0;
-        assert!(shear(0, k) < 1e-3 * rho_g_aw, "{}", shear(0, k));
-        assert!(moment(1, k) > 0.0);
+    let per_speed = strip["cross_deck_per_speed"].as_array().expect("per speed");
+    assert_eq!(per_speed.len(), 2);
+    assert_eq!(strip["cross_deck"], per_speed[0]);
+    // scale: the hydrostatic heave force ρgA_w of the two 40 m × 10 m hulls per unit amplitude
+    let rho_g_aw = 1025.0 * 9.81 * 800.0;
+    for cd in per_speed {
+        let shear = |h: usize, k: usize| cd["vertical_shear_n_per_m"][h][k].as_f64().expect("shear");
+        let moment = |h: usize, k: usize| cd["splitting_moment_n_m_per_m"][h][k].as_f64().expect("moment");
+        for k in 0..6 {
+            println!(
+                "box catamaran U = {} ω index {k}: vertical shear head {:.3e} beam {:.3e}; splitting moment head {:.3e} beam {:.3e}",
+                cd["speed_m_s"],
+                shear(0, k),
+                shear(1, k),
+                moment(0, k),
+                moment(1, k)
+            );
+            assert!(shear(0, k) < 1e-9 * rho_g_aw, "{}", shear(0, k));
+            assert!(moment(1, k) > 0.0);
+        }
     }
     assert_eq!(strip["possibly_irregular_frequencies"], serde_json::json!(false));
     let lc = out.join(s["load_cases"][0]["name"].as_str().unwrap_or(""));
@@ -170,6 +176,8 @@ fn catamaran_cross_deck_loads_and_lid() {
         out.clone()
     };
     assert!(base.join("cross_deck_heading_90.csv").exists());
+    assert!(base.join("cross_deck_speed_1_heading_90.csv").exists());
+    assert!(base.join("cross_deck_splitting_moment_speed_1.png").exists());
 }
 
 /// Ikeda roll damping from the case file, and the one-of rule for the roll

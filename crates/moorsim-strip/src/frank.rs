@@ -417,7 +417,18 @@ fn solve_kernel_lid(
     kernel: Kernel,
     lid: bool,
 ) -> SectionSolution {
-    solve_full(contour, omega_rad_s, rho_kg_m3, g_m_s2, kernel, lid, &[]).0
+    solve_full(
+        contour,
+        omega_rad_s,
+        rho_kg_m3,
+        g_m_s2,
+        kernel,
+        lid,
+        &[],
+        omega_rad_s,
+        false,
+    )
+    .0
 }
 
 /// Froude–Krylov and diffraction forces of a wave of the section's own
@@ -454,9 +465,51 @@ pub fn solve_with_diffraction(
         Kernel::FreeSurface(k),
         lid,
         sin_betas,
+        omega_rad_s,
+        false,
     )
 }
 
+/// The forward-speed form of [`solve_with_diffraction`] (Salvesen, Tuck &
+/// Faltinsen 1970, §4: the 2-D diffraction problem of a strip at the
+/// encounter frequency). The free-surface and radiation conditions are those
+/// of the signed encounter frequency `omega_e_rad_s` (the radiation problem
+/// is solved at |ω_e|; for ω_e < 0 the outgoing-wave Green function is the
+/// complex conjugate, so φ_D is the conjugate of the |ω_e| solution for the
+/// conjugate body condition), the body condition ∂φ_D/∂n = −∂φ₀/∂n is that of
+/// the incident wave of frequency `omega_wave_rad_s` (wavenumber K = ω²/g),
+/// and the sectional diffraction force is the iω_e part of the pressure,
+/// F_D = iω_e ρ ∫ φ_D n ds: the U ∂/∂x part of STF's operator only enters
+/// the pitch and yaw moments (as the U/(iω_e) h terms) and integrates to zero
+/// in the forces along the hull. By Green's second identity it equals the
+/// Haskind form [`SectionSolution::exciting_at`] (tested). Froude–Krylov
+/// forces use the wave frequency alone (the pressure −ρ(iω_e − U∂/∂x)φ₀ =
+/// −iωρφ₀ of the incident wave). The returned [`SectionSolution`] holds the
+/// radiation solution at |ω_e|.
+pub fn solve_with_diffraction_at_speed(
+    contour: &SectionContour,
+    omega_e_rad_s: f64,
+    omega_wave_rad_s: f64,
+    rho_kg_m3: f64,
+    g_m_s2: f64,
+    lid: bool,
+    sin_betas: &[f64],
+) -> (SectionSolution, Vec<DirectExciting>) {
+    let w = omega_e_rad_s.abs();
+    solve_full(
+        contour,
+        w,
+        rho_kg_m3,
+        g_m_s2,
+        Kernel::FreeSurface(w * w / g_m_s2),
+        lid,
+        sin_betas,
+        omega_wave_rad_s,
+        omega_e_rad_s < 0.0,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
 fn solve_full(
     contour: &SectionContour,
     omega_rad_s: f64,
@@ -465,6 +518,8 @@ fn solve_full(
     kernel: Kernel,
     lid: bool,
     sin_betas: &[f64],
+    omega_wave_rad_s: f64,
+    negative_encounter: bool,
 ) -> (SectionSolution, Vec<DirectExciting>) {
     let panels: Vec<Panel> = contour
         .points
@@ -505,14 +560,14 @@ fn solve_full(
     // and at their mirror images (mirrored normals (−n_h, n_v)):
     // ∂φ₀/∂n = (ig/ω) K e^{Kv} e^{−iKh sinβ}(n_v − i sinβ n_h)
     let kw = match kernel {
-        Kernel::FreeSurface(k) => k,
+        Kernel::FreeSurface(_) => omega_wave_rad_s * omega_wave_rad_s / g_m_s2,
         _ => 0.0,
     };
     let i_unit = Complex64::new(0.0, 1.0);
     let incident: Vec<(Vec<Complex64>, Vec<Complex64>)> = sin_betas
         .iter()
         .map(|&sb| {
-            let c = i_unit * (g_m_s2 / omega_rad_s.max(1e-12) * kw);
+            let c = i_unit * (g_m_s2 / omega_wave_rad_s.max(1e-12) * kw);
             let port: Vec<Complex64> = panels
                 .iter()
                 .map(|p| {
@@ -552,12 +607,14 @@ fn solve_full(
                     .collect()
             })
             .collect();
+        // ω_e < 0: solve for the conjugate body condition and conjugate φ_D
+        let cj = |c: Complex64| if negative_encounter { c.conj() } else { c };
         for (port, mirror) in &incident {
             rhs.push(
                 (0..n)
                     .map(|i| {
                         if i < nb {
-                            -(port[i] + mirror[i] * sym) * 0.5
+                            cj(-(port[i] + mirror[i] * sym) * 0.5)
                         } else {
                             Complex64::new(0.0, 0.0)
                         }
@@ -579,7 +636,11 @@ fn solve_full(
             if c < modes.len() {
                 phi[modes[c]] = potential(s);
             } else {
-                phi_d[if sym > 0.0 { 0 } else { 1 }].push(potential(s));
+                let mut pd = potential(s);
+                if negative_encounter {
+                    pd.iter_mut().for_each(|c| *c = c.conj());
+                }
+                phi_d[if sym > 0.0 { 0 } else { 1 }].push(pd);
             }
         }
     }
@@ -631,7 +692,12 @@ fn solve_full(
                 }
             }
             let rg = -rho_kg_m3 * g_m_s2;
-            let rw = i_unit * (omega_rad_s * rho_kg_m3);
+            let omega_e = if negative_encounter {
+                -omega_rad_s
+            } else {
+                omega_rad_s
+            };
+            let rw = i_unit * (omega_e * rho_kg_m3);
             DirectExciting {
                 sin_beta: sb,
                 froude_krylov_total: std::array::from_fn(|k| (fkp[k] + fks[k]) * rg),

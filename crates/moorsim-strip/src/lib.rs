@@ -13,7 +13,7 @@
 //!   diffraction problem for per-hull exciting forces.
 //! - [`ikeda`]: Ikeda's friction, eddy and lift roll damping (Himeno 1981).
 //! - [`motions`]: STF strip integration with forward speed, RAOs, vertical
-//!   loads, added resistance, catamaran cross-deck loads (zero speed).
+//!   loads, added resistance, catamaran cross-deck loads (zero and forward speed).
 //! - [`ursell`]: Ursell's multipole solution for the semicircle (the
 //!   independent reference for the Frank method).
 //!

@@ -35,6 +35,9 @@ use crate::frank::{self, SectionSolution, solve_complex};
 use crate::hull::{Hull, Hydrostatics, Layout};
 use crate::ikeda::{self, IkedaComponents, IkedaRoll};
 
+/// Sectional (added mass, damping), modes sway, heave, roll.
+type SectionCoefficients = ([[f64; 3]; 3], [[f64; 3]; 3]);
+
 /// Numerical settings of the strip calculation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StripSettings {
@@ -346,12 +349,18 @@ impl StripModel {
 
     /// Global A and B (6×6, about the origin) at encounter frequency ω_e and speed U (STF).
     pub fn radiation_matrices(&self, omega_e: f64, u: f64) -> (Matrix6, Matrix6) {
+        let sec: Vec<_> = (0..self.hull.stations.len())
+            .map(|i| self.tables.coefficients(i, omega_e))
+            .collect();
+        self.radiation_matrices_of(&sec, omega_e, u)
+    }
+
+    /// STF's global A and B from the sectional (added mass, damping) of every
+    /// station at encounter frequency ω_e (sway, heave, roll; STF eqs. 21–24
+    /// without transom terms).
+    fn radiation_matrices_of(&self, sec: &[SectionCoefficients], omega_e: f64, u: f64) -> (Matrix6, Matrix6) {
         let x = self.hull.x();
         let n = x.len();
-        let mut sec = Vec::with_capacity(n);
-        for i in 0..n {
-            sec.push(self.tables.coefficients(i, omega_e));
-        }
         let col = |f: &dyn Fn(usize) -> f64| -> (f64, f64, f64) {
             let v: Vec<f64> = (0..n).map(f).collect();
             let vx: Vec<f64> = (0..n).map(|i| v[i] * x[i]).collect();
@@ -471,6 +480,85 @@ impl StripModel {
         sum
     }
 
+    /// The 6 Froude–Krylov and diffraction forces from the sectional ones
+    /// (`f`, `d`: sway, heave, roll per station, already multiplied by
+    /// e^{−iKx cos β}), STF eq. 36: F₅ = −∫[x(f₃ + h₃) + (U/iω_e) h₃] dx,
+    /// F₆ = ∫[x(f₂ + h₂) + (U/iω_e) h₂] dx; surge by Froude–Krylov (Tasai eq. 6).
+    #[allow(clippy::too_many_arguments)]
+    fn exciting_6(
+        &self,
+        f: &[[Complex64; 3]],
+        d: &[[Complex64; 3]],
+        kk: f64,
+        sb: f64,
+        cb: f64,
+        we: f64,
+        u: f64,
+    ) -> ([Complex64; 6], [Complex64; 6]) {
+        let (rho, g) = (self.settings.rho_kg_m3, self.settings.g_m_s2);
+        let x = self.hull.x();
+        let i = Complex64::new(0.0, 1.0);
+        let ctrap = |v: &[Complex64]| -> Complex64 {
+            let re: Vec<f64> = v.iter().map(|c| c.re).collect();
+            let im: Vec<f64> = v.iter().map(|c| c.im).collect();
+            Complex64::new(trapezoid(&x, &re), trapezoid(&x, &im))
+        };
+        let col = |v: &[[Complex64; 3]], m: usize| -> Vec<Complex64> { v.iter().map(|r| r[m]).collect() };
+        let xw = |v: Vec<Complex64>| -> Vec<Complex64> { v.iter().zip(&x).map(|(c, xi)| c * xi).collect() };
+        let mut fk6 = [Complex64::new(0.0, 0.0); 6];
+        let mut df6 = [Complex64::new(0.0, 0.0); 6];
+        fk6[1] = ctrap(&col(f, 0));
+        fk6[2] = ctrap(&col(f, 1));
+        fk6[3] = ctrap(&col(f, 2));
+        fk6[4] = -ctrap(&xw(col(f, 1)));
+        fk6[5] = ctrap(&xw(col(f, 0)));
+        let sp = u / (i * we);
+        df6[1] = ctrap(&col(d, 0));
+        df6[2] = ctrap(&col(d, 1));
+        df6[3] = ctrap(&col(d, 2));
+        df6[4] = -(ctrap(&xw(col(d, 1))) + ctrap(&col(d, 1)) * sp);
+        df6[5] = ctrap(&xw(col(d, 0))) + ctrap(&col(d, 0)) * sp;
+        let surge: Vec<Complex64> = (0..x.len())
+            .map(|st| (-i * kk * x[st] * cb).exp() * self.surge_fk_area(st, kk, sb))
+            .collect();
+        fk6[0] = i * kk * cb * rho * g * ctrap(&surge);
+        (fk6, df6)
+    }
+
+    /// Solve [−ω_e²(M + A) + iω_e(B + B_v) + C] ξ = F (B_v the viscous roll damping).
+    #[allow(clippy::too_many_arguments)]
+    fn motions_of(
+        &self,
+        a6: &Matrix6,
+        b6: &Matrix6,
+        fe: &[Complex64; 6],
+        we: f64,
+        b44v: f64,
+        w: f64,
+        hd: f64,
+    ) -> Result<[Complex64; 6]> {
+        let mut z = vec![Complex64::new(0.0, 0.0); 36];
+        for r in 0..6 {
+            for c in 0..6 {
+                let bb = b6[r][c] + if r == 3 && c == 3 { b44v } else { 0.0 };
+                z[r * 6 + c] = Complex64::new(
+                    -we * we * (self.mass_matrix[r][c] + a6[r][c]) + self.stiffness[r][c],
+                    we * bb,
+                );
+            }
+        }
+        let xi_v = solve_complex(z, vec![fe.to_vec()]).remove(0);
+        if xi_v.iter().any(|c| !c.re.is_finite() || !c.im.is_finite()) {
+            return Err(Error::invalid(
+                "strip",
+                format!("singular equations of motion at ω = {w} rad/s, heading {hd}°"),
+            ));
+        }
+        let mut xi = [Complex64::new(0.0, 0.0); 6];
+        xi.copy_from_slice(&xi_v);
+        Ok(xi)
+    }
+
     /// Solve one forward speed for the wave frequencies and headings.
     pub fn solve(&self, speed_m_s: f64, omega_rad_s: &[f64], headings_deg: &[f64]) -> Result<SpeedResult> {
         let (rho, g) = (self.settings.rho_kg_m3, self.settings.g_m_s2);
@@ -510,11 +598,6 @@ impl StripModel {
         let mut vbm = vec![vec![vec![Complex64::new(0.0, 0.0); n]; nw]; nh];
         let areas = self.hull.areas();
         let bw = self.hull.waterline_breadths();
-        let ctrap = |f: &[Complex64]| -> Complex64 {
-            let re: Vec<f64> = f.iter().map(|c| c.re).collect();
-            let im: Vec<f64> = f.iter().map(|c| c.im).collect();
-            Complex64::new(trapezoid(&x, &re), trapezoid(&x, &im))
-        };
         for (h, &hd) in headings_deg.iter().enumerate() {
             let (sb, cb) = hd.to_radians().sin_cos();
             for (kw, &w) in omega_rad_s.iter().enumerate() {
@@ -549,52 +632,12 @@ impl StripModel {
                         d[st][m] = dif[m] * ex;
                     }
                 }
-                let col =
-                    |v: &[[Complex64; 3]], m: usize| -> Vec<Complex64> { v.iter().map(|r| r[m]).collect() };
-                let xw = |v: Vec<Complex64>| -> Vec<Complex64> {
-                    v.iter().zip(&x).map(|(c, xi)| c * xi).collect()
-                };
-                let mut fk6 = [Complex64::new(0.0, 0.0); 6];
-                let mut df6 = [Complex64::new(0.0, 0.0); 6];
-                fk6[1] = ctrap(&col(&f, 0));
-                fk6[2] = ctrap(&col(&f, 1));
-                fk6[3] = ctrap(&col(&f, 2));
-                fk6[4] = -ctrap(&xw(col(&f, 1)));
-                fk6[5] = ctrap(&xw(col(&f, 0)));
-                let sp = u / (i * we);
-                df6[1] = ctrap(&col(&d, 0));
-                df6[2] = ctrap(&col(&d, 1));
-                df6[3] = ctrap(&col(&d, 2));
-                df6[4] = -(ctrap(&xw(col(&d, 1))) + ctrap(&col(&d, 1)) * sp);
-                df6[5] = ctrap(&xw(col(&d, 0))) + ctrap(&col(&d, 0)) * sp;
-                let surge: Vec<Complex64> = (0..n)
-                    .map(|st| (-i * kk * x[st] * cb).exp() * self.surge_fk_area(st, kk, sb))
-                    .collect();
-                fk6[0] = i * kk * cb * rho * g * ctrap(&surge);
+                let (fk6, df6) = self.exciting_6(&f, &d, kk, sb, cb, we, u);
                 let mut fe = [Complex64::new(0.0, 0.0); 6];
                 for m in 0..6 {
                     fe[m] = fk6[m] + df6[m];
                 }
-                // equations of motion
-                let mut z = vec![Complex64::new(0.0, 0.0); 36];
-                for r in 0..6 {
-                    for c in 0..6 {
-                        let bb = b6[r][c] + if r == 3 && c == 3 { b44v } else { 0.0 };
-                        z[r * 6 + c] = Complex64::new(
-                            -we * we * (self.mass_matrix[r][c] + a6[r][c]) + self.stiffness[r][c],
-                            we * bb,
-                        );
-                    }
-                }
-                let xi_v = solve_complex(z, vec![fe.to_vec()]).remove(0);
-                if xi_v.iter().any(|c| !c.re.is_finite() || !c.im.is_finite()) {
-                    return Err(Error::invalid(
-                        "strip",
-                        format!("singular equations of motion at ω = {w} rad/s, heading {hd}°"),
-                    ));
-                }
-                let mut xi = [Complex64::new(0.0, 0.0); 6];
-                xi.copy_from_slice(&xi_v);
+                let xi = self.motions_of(&a6, &b6, &fe, we, b44v, w, hd)?;
                 fk_t.values[h][kw] = fk6;
                 dif_t.values[h][kw] = df6;
                 exc_t.values[h][kw] = fe;
@@ -699,19 +742,41 @@ fn derivative(x: &[f64], y: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// Wave loads between the hulls of a catamaran at zero speed (Tasai 1974 §4,
-/// "wave loads between hulls"), per unit wave amplitude, `[heading][omega]`:
-/// the resultant, integrated over the length, of the forces the port demihull
-/// passes to the cross structure at the centre plane — its external forces
-/// (Froude–Krylov + directly solved diffraction on that hull alone,
-/// radiation by the per-hull coefficients, hydrostatic restoring, its share
-/// of the viscous roll damping) minus its inertia (mass ρS/2 per metre at
-/// (p, z_G), its own roll inertia from k_xx) — and the same for the starboard
-/// hull, whose sum with the port loads vanishes by the equations of motion.
+/// Wave loads between the hulls of a catamaran (Tasai 1974 §4, "wave loads
+/// between hulls"), at zero or forward speed, per unit wave amplitude,
+/// `[heading][omega]`: the resultant, integrated over the length, of the
+/// forces the port demihull passes to the cross structure at the centre plane
+/// — its external forces (Froude–Krylov + directly solved diffraction on that
+/// hull alone, radiation by the per-hull coefficients, hydrostatic restoring,
+/// its share of the viscous roll damping) minus its inertia (mass ρS/2 per
+/// metre at (p, z_G), its own roll inertia from k_xx) — and the same for the
+/// starboard hull, whose sum with the port loads vanishes by the equations of
+/// motion.
+///
+/// At forward speed U everything is taken in the strip forms of the
+/// whole-vessel equations ([`StripModel::solve`], Salvesen, Tuck & Faltinsen
+/// 1970): time dependence e^{iω_e t} at the (signed) encounter frequency;
+/// sectional radiation force of each hull (ω_e² a − iω_e b)·ξ_eff with the
+/// per-hull coefficients at |ω_e| and the effective displacements
+/// ξ_eff = (η₂ + xη₆ − Uη₆/(iω_e), η₃ − xη₅ + Uη₅/(iω_e), η₄), i.e. the
+/// relative velocity (iω_e − U∂/∂x) of the section divided by iω_e (STF eqs.
+/// 21–24; the outer −U∂/∂x of the sectional force integrates to zero along
+/// the hull when transom terms are neglected, which is how STF's heave, sway
+/// and roll coefficients A₃₅ = −∫xa₃₃ − (U/ω_e²)∫b₃₃, A₂₆ = ∫xa₂₂ + (U/ω_e²)∫b₂₂,
+/// A₄₆ = ∫xa₄₂ + (U/ω_e²)∫b₄₂ … arise); Froude–Krylov at the wave frequency;
+/// diffraction per strip solved directly at ω_e with the incident wave's
+/// body condition ([`frank::solve_with_diffraction_at_speed`]); inertia
+/// −ω_e² m ξ; viscous roll damping iω_e b₄₄ with the speed's b₄₄. The
+/// motions ξ are the whole-vessel STF equations re-solved with these exact
+/// sections ([`CrossDeckLoads::rao`]), so the split is consistent with the
+/// equations of motion: port + starboard loads = 0 to round-off.
 #[derive(Debug, Clone)]
 pub struct CrossDeckLoads {
+    pub speed_m_s: f64,
     pub omega_rad_s: Vec<f64>,
     pub headings_deg: Vec<f64>,
+    /// Signed encounter frequencies used, `[heading][omega]`, rad/s.
+    pub omega_e_rad_s: Vec<Vec<f64>>,
     /// Vertical shear at the centre plane (N per m of wave amplitude), > 0 = the port hull pushes the deck up.
     pub vertical_shear: Vec<Vec<Complex64>>,
     /// Transverse (horizontal, +y) force, N/m.
@@ -725,10 +790,20 @@ pub struct CrossDeckLoads {
     /// integration), `[vertical, transverse, moment][heading][omega][station]`,
     /// N/m per m of wave amplitude and N·m/m per m.
     pub per_station: [Vec<Vec<Vec<Complex64>>>; 3],
-    /// ∫(direct − Haskind) total diffraction force e^{−iKx cos β} dx,
-    /// [vertical, transverse, moment]: what port + starboard loads sum to,
-    /// because the RAOs were solved with the Haskind forces (a measure of the
-    /// discretisation difference of the two diffraction evaluations).
+    /// The RAOs the loads are computed with, `[heading][omega]`: the
+    /// whole-vessel STF equations re-solved with the sections solved at the
+    /// exact encounter frequency and the directly solved diffraction forces
+    /// (the [`SpeedResult`] RAOs use coefficients interpolated on the
+    /// encounter-frequency grid and Haskind diffraction forces; the two agree
+    /// on grid frequencies up to the direct/Haskind discretisation
+    /// difference). With these RAOs port + starboard loads vanish to
+    /// round-off.
+    pub rao: Vec<Vec<[Complex64; 6]>>,
+    /// ∫(direct − tabulated) total exciting force (Froude–Krylov +
+    /// diffraction) e^{−iKx cos β} dx, [vertical, transverse, moment]: a
+    /// diagnostic of the difference between the directly solved diffraction
+    /// at the exact ω_e and the interpolated Haskind forces the
+    /// [`SpeedResult`] RAOs were solved with.
     pub diffraction_difference: [Vec<Vec<Complex64>>; 3],
 }
 
@@ -759,29 +834,32 @@ impl CrossDeckLoads {
 }
 
 impl StripModel {
-    /// [`CrossDeckLoads`] of a catamaran at zero speed, using the RAOs of
-    /// `zero_speed` (a [`StripModel::solve`] result at U = 0 for the same
-    /// frequencies and headings). Sections are solved directly at each wave
-    /// frequency (with the diffraction problem for every heading).
-    pub fn cross_deck_loads(&self, zero_speed: &SpeedResult) -> Result<CrossDeckLoads> {
+    /// [`CrossDeckLoads`] of a catamaran at the speed, wave frequencies,
+    /// headings and (signed, clamped) encounter frequencies of `result` (a
+    /// [`StripModel::solve`] result of this model, any speed). Sections are
+    /// solved directly at each encounter frequency (with the diffraction
+    /// problem of every heading sharing it; at zero speed all headings of a
+    /// wave frequency share one solution), and the motions re-solved with
+    /// them.
+    pub fn cross_deck_loads(&self, result: &SpeedResult) -> Result<CrossDeckLoads> {
         let Layout::Catamaran { half_separation_m: p } = self.hull.layout else {
             return Err(Error::invalid(
                 "strip",
                 "cross-deck loads need a catamaran (demihull separation)",
             ));
         };
-        if zero_speed.speed_m_s != 0.0 {
+        let db = &result.db;
+        let nh = db.headings_deg.len();
+        let nw = db.omega_rad_s.len();
+        if result.omega_e_rad_s.len() != nh || result.omega_e_rad_s.iter().any(|r| r.len() != nw) {
             return Err(Error::invalid(
                 "strip",
-                "cross-deck loads are computed at zero speed only",
+                "the encounter-frequency table does not match the headings and frequencies of the result",
             ));
         }
-        let db = &zero_speed.db;
-        let rao = db
-            .rao
-            .as_ref()
-            .ok_or_else(|| Error::invalid("strip", "the zero-speed result has no RAO table"))?;
+        let u = result.speed_m_s;
         let (rho, g) = (self.settings.rho_kg_m3, self.settings.g_m_s2);
+        let lid = self.settings.irregular_frequency_removal;
         let x = self.hull.x();
         let n = x.len();
         let i = Complex64::new(0.0, 1.0);
@@ -798,28 +876,22 @@ impl StripModel {
             })
             .collect();
         let sin_betas: Vec<f64> = db.headings_deg.iter().map(|h| h.to_radians().sin()).collect();
-        let nh = db.headings_deg.len();
-        let nw = db.omega_rad_s.len();
         let z = Complex64::new(0.0, 0.0);
-        let mut out = [
-            vec![vec![z; nw]; nh],
-            vec![vec![z; nw]; nh],
-            vec![vec![z; nw]; nh],
-        ];
+        let table = || {
+            [
+                vec![vec![z; nw]; nh],
+                vec![vec![z; nw]; nh],
+                vec![vec![z; nw]; nh],
+            ]
+        };
+        let mut out = table();
+        let mut stbd = table();
+        let mut diff = table();
+        let mut rao_used = vec![vec![[z; 6]; nw]; nh];
         let mut sectional = [
             vec![vec![vec![]; nw]; nh],
             vec![vec![vec![]; nw]; nh],
             vec![vec![vec![]; nw]; nh],
-        ];
-        let mut diff = [
-            vec![vec![z; nw]; nh],
-            vec![vec![z; nw]; nh],
-            vec![vec![z; nw]; nh],
-        ];
-        let mut stbd = [
-            vec![vec![z; nw]; nh],
-            vec![vec![z; nw]; nh],
-            vec![vec![z; nw]; nh],
         ];
         let ctrap = |f: &[Complex64]| -> Complex64 {
             let re: Vec<f64> = f.iter().map(|c| c.re).collect();
@@ -827,105 +899,160 @@ impl StripModel {
             Complex64::new(trapezoid(&x, &re), trapezoid(&x, &im))
         };
         let parity = [-1.0, 1.0, -1.0];
+        // rows of the outputs: [vertical, transverse, moment] = section modes [1, 0, 2]
+        let rows = [1usize, 0, 2];
         for (kw, &w) in db.omega_rad_s.iter().enumerate() {
             let kk = w * w / g;
-            let sols: Vec<Option<(SectionSolution, Vec<frank::DirectExciting>)>> = contours
-                .iter()
-                .map(|c| {
-                    c.as_ref().map(|c| {
-                        frank::solve_with_diffraction(
-                            c,
-                            w,
-                            rho,
-                            g,
-                            self.settings.irregular_frequency_removal,
-                            &sin_betas,
-                        )
-                    })
-                })
-                .collect();
-            for (h, &hd) in db.headings_deg.iter().enumerate() {
-                let cb = hd.to_radians().cos();
-                let xi = rao.values[h][kw];
-                let mut per = [vec![z; n], vec![z; n], vec![z; n]];
-                let mut per_s = [vec![z; n], vec![z; n], vec![z; n]];
-                let mut per_d = [vec![z; n], vec![z; n], vec![z; n]];
-                for st in 0..n {
-                    let Some((sol, direct)) = &sols[st] else {
-                        continue;
-                    };
-                    let sec = &self.hull.stations[st].section;
-                    let (s_p, b_p, z_b) = (sec.area(), 2.0 * sec.half_breadth_waterline(), sec.centroid_v());
-                    let m_p = rho * s_p;
-                    let share = s_p / volume; // per hull, per metre
-                    let i_p = i_own * share;
-                    let b44 = zero_speed.roll_viscous_damping * share;
-                    let local = [xi[1] + xi[5] * x[st], xi[2] - xi[4] * x[st], xi[3]];
-                    let ex = (-i * kk * x[st] * cb).exp();
-                    let d = &direct[h];
-                    let (_, haskind) = sol.exciting(w, sin_betas[h]);
-                    per_d[0][st] = (d.diffraction_total[1] - haskind[1]) * ex;
-                    per_d[1][st] = (d.diffraction_total[0] - haskind[0]) * ex;
-                    per_d[2][st] = (d.diffraction_total[2] - haskind[2]) * ex;
-                    for side in 0..2 {
-                        let sgn = if side == 0 { 1.0 } else { -1.0 };
-                        // external hydrodynamic forces on this hull
-                        let mut f = [z; 3];
-                        for r in 0..3 {
-                            for c in 0..3 {
-                                let (a, b) = if side == 0 {
-                                    (sol.port_added_mass[r][c], sol.port_damping[r][c])
-                                } else {
-                                    let s = parity[r] * parity[c];
-                                    (s * sol.port_added_mass[r][c], s * sol.port_damping[r][c])
-                                };
-                                f[r] += Complex64::new(w * w * a, -w * b) * local[c];
-                            }
-                            let exc = if side == 0 {
-                                d.froude_krylov_port[r] + d.diffraction_port[r]
-                            } else {
-                                d.froude_krylov_total[r] - d.froude_krylov_port[r] + d.diffraction_total[r]
-                                    - d.diffraction_port[r]
-                            };
-                            f[r] += exc * ex;
-                        }
-                        let yh = sgn * p;
-                        let w_hull = local[1] + yh * local[2];
-                        // restoring (inertial frame: no horizontal part)
-                        f[1] += -rho * g * b_p * w_hull;
-                        f[2] += -rho * g * yh * b_p * local[1]
-                            - rho * g * (p * p * b_p + b_p.powi(3) / 12.0) * local[2]
-                            - rho * g * s_p * (z_b - zg) * local[2]
-                            - i * w * b44 * local[2];
-                        // minus inertia
-                        let a_y = -(w * w) * (local[0] - zg * local[2]);
-                        let a_z = -(w * w) * w_hull;
-                        f[0] -= a_y * m_p;
-                        f[1] -= a_z * m_p;
-                        f[2] -= (a_z * yh - a_y * zg) * m_p - local[2] * (w * w * i_p);
-                        let target = if side == 0 { &mut per } else { &mut per_s };
-                        target[0][st] = f[1];
-                        target[1][st] = f[0];
-                        target[2][st] = f[2];
-                    }
+            // the distinct encounter frequencies of this wave frequency
+            let mut groups: Vec<(f64, Vec<usize>)> = Vec::new();
+            for h in 0..nh {
+                let we = result.omega_e_rad_s[h][kw];
+                match groups.iter_mut().find(|gr| gr.0 == we) {
+                    Some(gr) => gr.1.push(h),
+                    None => groups.push((we, vec![h])),
                 }
-                for q in 0..3 {
-                    out[q][h][kw] = ctrap(&per[q]);
-                    stbd[q][h][kw] = ctrap(&per_s[q]);
-                    diff[q][h][kw] = ctrap(&per_d[q]);
-                    sectional[q][h][kw] = per[q].clone();
+            }
+            for (we, heads) in &groups {
+                let we = *we;
+                if !(we.abs() > 0.0 && we.is_finite()) {
+                    return Err(Error::invalid(
+                        "strip",
+                        format!("cross-deck loads need a non-zero encounter frequency (ω = {w} rad/s)"),
+                    ));
+                }
+                let sbs: Vec<f64> = heads.iter().map(|&h| sin_betas[h]).collect();
+                let sols: Vec<Option<(SectionSolution, Vec<frank::DirectExciting>)>> = contours
+                    .iter()
+                    .map(|c| {
+                        c.as_ref()
+                            .map(|c| frank::solve_with_diffraction_at_speed(c, we, w, rho, g, lid, &sbs))
+                    })
+                    .collect();
+                let iwe = i * we;
+                let sec: Vec<SectionCoefficients> = sols
+                    .iter()
+                    .map(|o| match o {
+                        Some((sol, _)) => (sol.added_mass, sol.damping),
+                        None => ([[0.0; 3]; 3], [[0.0; 3]; 3]),
+                    })
+                    .collect();
+                let (a6, b6) = self.radiation_matrices_of(&sec, we.abs(), u);
+                for (q, &h) in heads.iter().enumerate() {
+                    let (sb, cb) = db.headings_deg[h].to_radians().sin_cos();
+                    // the whole-vessel motions with these sections
+                    let mut f = vec![[z; 3]; n];
+                    let mut dd = vec![[z; 3]; n];
+                    for st in 0..n {
+                        if let Some((_, direct)) = &sols[st] {
+                            let ex = (-i * kk * x[st] * cb).exp();
+                            for m in 0..3 {
+                                f[st][m] = direct[q].froude_krylov_total[m] * ex;
+                                dd[st][m] = direct[q].diffraction_total[m] * ex;
+                            }
+                        }
+                    }
+                    let (fk6, df6) = self.exciting_6(&f, &dd, kk, sb, cb, we, u);
+                    let fe: [Complex64; 6] = std::array::from_fn(|m| fk6[m] + df6[m]);
+                    let xi = self.motions_of(
+                        &a6,
+                        &b6,
+                        &fe,
+                        we,
+                        result.roll_viscous_damping,
+                        w,
+                        db.headings_deg[h],
+                    )?;
+                    rao_used[h][kw] = xi;
+                    let mut per = [vec![z; n], vec![z; n], vec![z; n]];
+                    let mut per_s = [vec![z; n], vec![z; n], vec![z; n]];
+                    let mut per_d = [vec![z; n], vec![z; n], vec![z; n]];
+                    for st in 0..n {
+                        let Some((sol, direct)) = &sols[st] else {
+                            continue;
+                        };
+                        let sec = &self.hull.stations[st].section;
+                        let (s_p, b_p, z_b) =
+                            (sec.area(), 2.0 * sec.half_breadth_waterline(), sec.centroid_v());
+                        let m_p = rho * s_p;
+                        let share = s_p / volume; // per hull, per metre
+                        let i_p = i_own * share;
+                        let b44 = result.roll_viscous_damping * share;
+                        // displacements of the section and the effective
+                        // displacements of the relative-velocity form
+                        let disp = [xi[1] + xi[5] * x[st], xi[2] - xi[4] * x[st], xi[3]];
+                        let eff = [disp[0] - xi[5] * u / iwe, disp[1] + xi[4] * u / iwe, disp[2]];
+                        let ex = (-i * kk * x[st] * cb).exp();
+                        let d = &direct[q];
+                        let (fk_tab, dif_tab) = self.tables.exciting(st, w, we, sin_betas[h]);
+                        for (o, &r) in rows.iter().enumerate() {
+                            per_d[o][st] =
+                                (d.froude_krylov_total[r] + d.diffraction_total[r] - fk_tab[r] - dif_tab[r])
+                                    * ex;
+                        }
+                        for side in 0..2 {
+                            let sgn = if side == 0 { 1.0 } else { -1.0 };
+                            // external hydrodynamic forces on this hull
+                            let mut f = [z; 3];
+                            for r in 0..3 {
+                                for c in 0..3 {
+                                    let (a, b) = if side == 0 {
+                                        (sol.port_added_mass[r][c], sol.port_damping[r][c])
+                                    } else {
+                                        let s = parity[r] * parity[c];
+                                        (s * sol.port_added_mass[r][c], s * sol.port_damping[r][c])
+                                    };
+                                    f[r] += Complex64::new(we * we * a, -we * b) * eff[c];
+                                }
+                                let exc = if side == 0 {
+                                    d.froude_krylov_port[r] + d.diffraction_port[r]
+                                } else {
+                                    d.froude_krylov_total[r] - d.froude_krylov_port[r]
+                                        + d.diffraction_total[r]
+                                        - d.diffraction_port[r]
+                                };
+                                f[r] += exc * ex;
+                            }
+                            let yh = sgn * p;
+                            let w_hull = disp[1] + yh * disp[2];
+                            // restoring (inertial frame: no horizontal part)
+                            f[1] += -rho * g * b_p * w_hull;
+                            f[2] += -rho * g * yh * b_p * disp[1]
+                                - rho * g * (p * p * b_p + b_p.powi(3) / 12.0) * disp[2]
+                                - rho * g * s_p * (z_b - zg) * disp[2]
+                                - iwe * b44 * disp[2];
+                            // minus inertia
+                            let a_y = -(we * we) * (disp[0] - zg * disp[2]);
+                            let a_z = -(we * we) * w_hull;
+                            f[0] -= a_y * m_p;
+                            f[1] -= a_z * m_p;
+                            f[2] -= (a_z * yh - a_y * zg) * m_p - disp[2] * (we * we * i_p);
+                            let target = if side == 0 { &mut per } else { &mut per_s };
+                            for (o, &r) in rows.iter().enumerate() {
+                                target[o][st] = f[r];
+                            }
+                        }
+                    }
+                    for o in 0..3 {
+                        out[o][h][kw] = ctrap(&per[o]);
+                        stbd[o][h][kw] = ctrap(&per_s[o]);
+                        diff[o][h][kw] = ctrap(&per_d[o]);
+                        sectional[o][h][kw] = per[o].clone();
+                    }
                 }
             }
         }
         let [vertical_shear, transverse_force, splitting_moment] = out;
         Ok(CrossDeckLoads {
+            speed_m_s: u,
             omega_rad_s: db.omega_rad_s.clone(),
             headings_deg: db.headings_deg.clone(),
+            omega_e_rad_s: result.omega_e_rad_s.clone(),
             vertical_shear,
             transverse_force,
             splitting_moment,
             starboard: stbd,
             per_station: sectional,
+            rao: rao_used,
             diffraction_difference: diff,
         })
     }

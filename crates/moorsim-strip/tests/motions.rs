@@ -263,18 +263,7 @@ fn strip_theory_matches_the_panel_method_on_the_wigley_hull() {
     }
 }
 
-/// Catamaran cross-deck loads at zero speed: the port and starboard hull
-/// loads at the centre plane must sum to zero by the heave, sway and roll
-/// equations of motion — exactly up to the difference between the direct
-/// diffraction forces (used for the hull loads) and the Haskind ones (used
-/// for the RAOs), which the loads report. This checks the per-hull
-/// radiation, diffraction, restoring, inertia and viscous-roll terms
-/// against the global strip model to round-off (bound 1e-9 of the load
-/// scale). Frequencies on the section grid (no interpolation difference).
-/// The diffraction difference itself (a discretisation difference, O(1/N),
-/// 24 panels per demihull) is printed and bounded by 10 % of the load scale.
-#[test]
-fn catamaran_cross_deck_loads_balance() {
+fn catamaran_model(n_encounter: usize) -> StripModel {
     let hull = Hull::wigley(
         100.0,
         10.0,
@@ -294,16 +283,25 @@ fn catamaran_cross_deck_loads_balance() {
         yaw_gyradius_m: None,
     };
     let s = StripSettings {
-        n_encounter: 12,
+        n_encounter,
         ..settings()
     };
-    let m = StripModel::new(hull, s, mass, RollDamping::FractionOfCritical(0.05)).expect("model");
-    let grid = |k: usize| s.omega_e_min_rad_s + (s.omega_e_max_rad_s - s.omega_e_min_rad_s) * k as f64 / 11.0;
-    let omegas = [grid(3), grid(4), grid(5)];
-    let r = m.solve(0.0, &omegas, &[90.0, 120.0, 180.0]).expect("solve");
-    let loads = m.cross_deck_loads(&r).expect("cross-deck");
-    for h in 0..3 {
-        for (k, omega) in omegas.iter().enumerate() {
+    StripModel::new(hull, s, mass, RollDamping::FractionOfCritical(0.05)).expect("model")
+}
+
+/// Port + starboard centre-plane loads relative to the load scale, the
+/// reported (direct − tabulated) exciting difference, and the relative
+/// difference between the loads' RAOs (exact sections) and the result's
+/// (interpolated sections, Haskind diffraction), over heave, sway, roll,
+/// pitch, yaw: returns the worst of each.
+fn cross_deck_balance(
+    r: &moorsim_strip::motions::SpeedResult,
+    loads: &moorsim_strip::motions::CrossDeckLoads,
+) -> (f64, f64, f64) {
+    let (mut worst, mut worst_d, mut worst_x) = (0.0f64, 0.0f64, 0.0f64);
+    let rao = r.db.rao.as_ref().expect("rao");
+    for h in 0..loads.headings_deg.len() {
+        for (k, omega) in loads.omega_rad_s.iter().enumerate() {
             let port = [
                 loads.vertical_shear[h][k],
                 loads.transverse_force[h][k],
@@ -317,30 +315,170 @@ fn catamaran_cross_deck_loads_balance() {
                 let dof = [2, 1, 3][q];
                 let exc = r.db.excitation.values[h][k][dof].norm();
                 let scale = exc.max(port[q].norm()).max(1.0);
+                let res = sum.norm() / scale;
                 text += &format!(
-                    " [{q}] port {:.3e} diffraction difference {:.1e} residual {:.1e}",
+                    " [{q}] port {:.3e} exciting difference {:.1e} residual {:.1e}",
                     port[q].norm(),
                     dd.norm() / scale,
-                    (sum - dd).norm() / scale
+                    res
                 );
-                assert!(
-                    (sum - dd).norm() / scale < 1e-9,
-                    "heading {} ω {} load {q}: {} + {} vs {dd}",
-                    loads.headings_deg[h],
-                    omega,
-                    port[q],
-                    loads.starboard[q][h][k]
-                );
-                assert!(
-                    dd.norm() < 0.1 * scale,
-                    "diffraction difference {}",
-                    dd.norm() / scale
-                );
+                worst = worst.max(res);
+                worst_d = worst_d.max(dd.norm() / scale);
             }
+            // RAO difference of the rotations and translations, relative to
+            // the largest of that kind (m/m and rad/m scaled by K)
+            let kk = omega * omega / 9.81;
+            let a = loads.rao[h][k];
+            let b = rao.values[h][k];
+            let t_scale = (1..3).map(|d| b[d].norm()).fold(1e-3, f64::max);
+            let r_scale = (3..6).map(|d| b[d].norm()).fold(1e-3 * kk, f64::max);
+            let dx = (1..6)
+                .map(|d| (a[d] - b[d]).norm() / if d < 3 { t_scale } else { r_scale })
+                .fold(0.0, f64::max);
+            worst_x = worst_x.max(dx);
             println!(
-                "cross-deck heading {} ω {:.3}:{text}",
-                loads.headings_deg[h], omega
+                "cross-deck U = {:.3} heading {} ω {:.3} ω_e {:.3}:{text} RAO difference {dx:.1e}",
+                loads.speed_m_s, loads.headings_deg[h], omega, loads.omega_e_rad_s[h][k]
             );
         }
     }
+    (worst, worst_d, worst_x)
+}
+
+/// Catamaran cross-deck loads at zero speed: the port and starboard hull
+/// loads at the centre plane must sum to zero by the heave, sway and roll
+/// equations of motion, solved again with the same exact sections and direct
+/// diffraction forces. This checks the per-hull radiation, diffraction,
+/// restoring, inertia and viscous-roll terms against the global strip model
+/// to round-off (bound 1e-9 of the load scale). Frequencies on the section
+/// grid, so the loads' RAOs differ from the reported ones only by the direct
+/// vs Haskind diffraction (bound 0.1 of the largest translation/rotation: the
+/// largest, 5.6e-2 at 120° and ω = 1.19 rad/s, is where the heave exciting
+/// force is small and the exciting difference is of the same 5.6e-2);
+/// the (direct − Haskind) exciting difference itself (a discretisation
+/// difference, O(1/N), 24 panels per demihull) is printed and bounded by 10 %
+/// of the load scale.
+#[test]
+fn catamaran_cross_deck_loads_balance() {
+    let m = catamaran_model(12);
+    let s = m.settings;
+    let grid = |k: usize| s.omega_e_min_rad_s + (s.omega_e_max_rad_s - s.omega_e_min_rad_s) * k as f64 / 11.0;
+    let omegas = [grid(3), grid(4), grid(5)];
+    let r = m.solve(0.0, &omegas, &[90.0, 120.0, 180.0]).expect("solve");
+    let loads = m.cross_deck_loads(&r).expect("cross-deck");
+    let (worst, worst_d, worst_x) = cross_deck_balance(&r, &loads);
+    println!(
+        "zero speed: residual {worst:.1e}, exciting difference {worst_d:.1e}, RAO difference {worst_x:.1e}"
+    );
+    assert!(worst < 1e-9, "{worst}");
+    assert!(worst_d < 0.1, "{worst_d}");
+    assert!(worst_x < 0.1, "{worst_x}");
+    // against the values of the zero-speed implementation before the
+    // forward-speed extension (docs/validation/strip.md, beam seas ω = 0.755),
+    // which used the reported (Haskind) RAOs: they differ from the loads'
+    // RAOs by 5.2e-3 here, and the split loads (external force − inertia of
+    // one hull, a difference of terms ~5 times larger) by up to 1.3 %; bound 2 %
+    let beam = [
+        loads.vertical_shear[0][0].norm(),
+        loads.transverse_force[0][0].norm(),
+        loads.splitting_moment[0][0].norm(),
+    ];
+    println!("beam seas ω = {:.3}: {beam:?}", omegas[0]);
+    for (v, old) in beam.iter().zip([4.78e5, 5.84e6, 9.25e6]) {
+        assert!((v / old - 1.0).abs() < 2e-2, "{v} vs {old}");
+    }
+}
+
+/// Cross-deck loads at forward speed, Fn = 0.1 (U = 3.13 m/s), headings from
+/// following to head seas, wave frequencies off the section grid: the
+/// port + starboard loads vanish to round-off (bound 1e-9 of the load
+/// scale) — the forward-speed per-hull terms (ω_e, the effective
+/// displacements with U/(iω_e), the speed diffraction) reproduce the
+/// whole-vessel STF heave, sway and roll equations exactly. In head seas
+/// the motion is symmetric, so each hull carries itself: the vertical shear
+/// at the centre plane must vanish (bound 1e-9 of the heave exciting force).
+/// The loads' RAOs (exact sections) against the reported ones (section
+/// coefficients interpolated linearly on the encounter grid): the difference
+/// must shrink like the interpolation error, h², when the grid is refined
+/// from 40 to 120 points (0.062 → 0.020 rad/s; ratio > 4 asserted, 9
+/// expected; measured 0.49 → 0.041, largest near the twin-hull gap
+/// responses in short head waves), and be < 0.1 on the fine grid.
+#[test]
+#[allow(clippy::needless_range_loop)]
+fn catamaran_cross_deck_loads_balance_at_forward_speed() {
+    let u = 0.1 * (9.81f64 * 100.0).sqrt();
+    let omegas = [0.5, 0.8, 1.1];
+    let heads = [0.0, 45.0, 90.0, 135.0, 180.0];
+    let mut rao_differences = Vec::new();
+    for n_grid in [40, 120] {
+        let m = catamaran_model(n_grid);
+        let r = m.solve(u, &omegas, &heads).expect("solve");
+        let loads = m.cross_deck_loads(&r).expect("cross-deck");
+        let (worst, worst_d, worst_x) = cross_deck_balance(&r, &loads);
+        println!(
+            "Fn 0.1, {n_grid} grid points: residual {worst:.1e}, exciting difference {worst_d:.1e}, RAO difference {worst_x:.1e}"
+        );
+        assert!(worst < 1e-9, "{worst}");
+        for k in 0..omegas.len() {
+            let v = loads.vertical_shear[4][k].norm() / r.db.excitation.values[4][k][2].norm();
+            println!("head seas ω {}: vertical shear / F3 = {v:.1e}", omegas[k]);
+            assert!(v < 1e-9, "{v}");
+        }
+        rao_differences.push(worst_x);
+    }
+    assert!(
+        rao_differences[0] > 4.0 * rao_differences[1],
+        "{rao_differences:?}"
+    );
+    assert!(rao_differences[1] < 0.1, "{rao_differences:?}");
+}
+
+/// U → 0 continuity: the forward-speed loads tend to the zero-speed loads
+/// linearly in U (the speed terms are O(U): U/(iω_e), ω_e − ω = O(U)). At U =
+/// 0.02, 0.002, 0.0002 m/s the largest relative change of the port loads
+/// over headings 90°, 135°, 180° and three grid frequencies must fall by
+/// about 10 per decade (ratio 5–20 asserted) and be < 1e-3 at 0.0002 m/s.
+/// The sensitivity is large (a relative change ≈ 2.7 U s/m, from the head-sea
+/// heave RAO at ω = 1.19 rad/s, which changes by 3 % between U = 0 and 0.02
+/// m/s: ω_e moves by ω²U/g = 0.003 rad/s on a steep flank of the twin-hull
+/// response), so the limit is checked at these small speeds.
+#[test]
+fn catamaran_cross_deck_loads_tend_to_zero_speed() {
+    let m = catamaran_model(12);
+    let s = m.settings;
+    let grid = |k: usize| s.omega_e_min_rad_s + (s.omega_e_max_rad_s - s.omega_e_min_rad_s) * k as f64 / 11.0;
+    let omegas = [grid(3), grid(4), grid(5)];
+    let heads = [90.0, 135.0, 180.0];
+    let l0 = m
+        .cross_deck_loads(&m.solve(0.0, &omegas, &heads).expect("solve"))
+        .expect("loads");
+    let mut changes = Vec::new();
+    for u in [0.02, 0.002, 0.0002] {
+        let l = m
+            .cross_deck_loads(&m.solve(u, &omegas, &heads).expect("solve"))
+            .expect("loads");
+        let mut worst: f64 = 0.0;
+        for h in 0..heads.len() {
+            for k in 0..omegas.len() {
+                for (a, b) in [
+                    (&l.vertical_shear, &l0.vertical_shear),
+                    (&l.transverse_force, &l0.transverse_force),
+                    (&l.splitting_moment, &l0.splitting_moment),
+                ] {
+                    let scale = b[h].iter().map(|c| c.norm()).fold(1.0, f64::max);
+                    let e = (a[h][k] - b[h][k]).norm() / scale;
+                    worst = worst.max(e);
+                }
+            }
+        }
+        println!("U = {u} m/s: largest relative change of the cross-deck loads {worst:.3e}");
+        changes.push(worst);
+    }
+    for w in changes.windows(2) {
+        let ratio = w[0] / w[1];
+        assert!((5.0..20.0).contains(&ratio), "{changes:?}");
+    }
+    assert!(changes[2] < 1e-3, "{changes:?}");
+    // the reported RAOs tend to the loads' RAOs too: on these grid frequencies
+    // they differ by the direct/Haskind difference only
 }

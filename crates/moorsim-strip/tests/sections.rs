@@ -387,3 +387,130 @@ fn direct_diffraction_matches_haskind() {
         }
     }
 }
+
+/// Forward speed: the directly solved diffraction problem at a signed
+/// encounter frequency ω_e (free surface and radiation condition of ω_e,
+/// body condition of the incident wave of frequency ω ≠ |ω_e|, force
+/// iω_eρ∫φ_D n ds) against the Haskind form `exciting_at` (radiation
+/// potentials at ω_e, STF's sectional diffraction force), semicircle and twin
+/// semicircles 2p/a = 6, head, oblique and beam waves, ω_e > 0 (head and
+/// following seas) and ω_e < 0 (following seas faster than the waves: the
+/// conjugate problem). Same bound as at zero speed (1e-3 of the exciting
+/// force): Green's second identity holds for the discrete problem up to the
+/// quadrature of the collocation method.
+#[test]
+fn direct_diffraction_at_speed_matches_haskind() {
+    for (name, c) in [
+        ("semicircle", contour(1.0, 40)),
+        ("twin 2p/a = 6", twin(1.0, 6.0, 24)),
+    ] {
+        for &(w, we) in &[(1.2, 1.7), (1.2, 0.8), (2.0, -0.6)] {
+            let sbs = [0.0, 0.5, 1.0];
+            let (s, direct) = frank::solve_with_diffraction_at_speed(&c, we, w, RHO, G, false, &sbs);
+            assert!((s.omega_rad_s - f64::abs(we)).abs() < 1e-15);
+            for d in &direct {
+                let (fk, dif) = s.exciting_at(w, we, d.sin_beta);
+                for m in 0..3 {
+                    let scale = (fk[m] + dif[m]).norm().max(1e-9 * RHO * G);
+                    let e_d = (d.diffraction_total[m] - dif[m]).norm() / scale;
+                    let e_f = (d.froude_krylov_total[m] - fk[m]).norm() / scale;
+                    println!(
+                        "{name} ω={w} ω_e={we} sinβ={}: mode {m} diffraction direct {:.1} haskind {:.1} (err {:.1e}), FK err {e_f:.1e}",
+                        d.sin_beta, d.diffraction_total[m], dif[m], e_d
+                    );
+                    if m < 2 || name != "semicircle" {
+                        assert!(e_d < 1e-3, "{name} ω {w} ω_e {we} mode {m}: {e_d}");
+                    }
+                    assert!(e_f < 1e-12, "{name}: FK");
+                }
+            }
+        }
+    }
+}
+
+/// Wide separation: does the port demihull of a twin section behave like an
+/// isolated demihull? In 2-D the waves one hull radiates or scatters do not
+/// decay with distance, so the twin coefficients do not converge as p → ∞:
+/// they oscillate with the phase 2K_e p of the wave crossing between the
+/// hulls. Far apart (K_e p ≫ 1, the local disturbance negligible) the
+/// interaction is a power series in z = e^{−2iK_e p} without a constant term
+/// (multiple crossings), so its mean over one period of 2K_e p vanishes and
+/// the mean of the port-hull forces is that of the isolated demihull — the
+/// "two independent monohulls" limit that can be checked in strip theory.
+/// Checked at forward-speed conditions (ω_e ≠ ω), head seas (both hulls see
+/// the same incident phase; in beam seas the lee hull is genuinely shielded
+/// by the transmission coefficient, which does not average out): the
+/// port-hull complex added mass a + b/(iω_e) of the sway and heave modes of
+/// both hulls (rows horizontal force, vertical force, moment about the
+/// demihull's own centre) and the directly solved head-sea diffraction
+/// force, 8 separations over one period, against the isolated semicircle
+/// (same panels). Bound: 1 % of the isolated diagonal term (or of its heave
+/// diffraction force); the printed error falls from K_e p₀ = 8 to 16 (the
+/// local disturbance decays like (K_e p)⁻²).
+#[test]
+#[allow(clippy::needless_range_loop)]
+fn wide_separation_port_hull_tends_to_the_isolated_demihull() {
+    let a = 1.0;
+    let n = 24;
+    let (w, we) = ((0.2 * G / a).sqrt(), (0.3 * G / a).sqrt());
+    let ke = we * we / G;
+    let iso_c = semicircle(a, n).monohull_contour().resampled(n);
+    let (iso, iso_d) = frank::solve_with_diffraction_at_speed(&iso_c, we, w, RHO, G, false, &[0.0]);
+    let cplx = |am: f64, bd: f64| num_complex::Complex64::new(am, -bd / we);
+    let iso_m = |r: usize, c: usize| cplx(iso.added_mass[r][c], iso.damping[r][c]);
+    let iso_f = iso_d[0].diffraction_total;
+    let mut errs = Vec::new();
+    for kp0 in [8.0, 16.0] {
+        let n_p = 16;
+        let mut mean = [[num_complex::Complex64::new(0.0, 0.0); 2]; 3];
+        let mut mean_f = [num_complex::Complex64::new(0.0, 0.0); 3];
+        for j in 0..n_p {
+            let p = kp0 / ke + std::f64::consts::PI / ke * j as f64 / n_p as f64;
+            let c = semicircle(a, n)
+                .twin_contour(p, "twin")
+                .expect("twin")
+                .resampled(2 * n);
+            let (s, d) = frank::solve_with_diffraction_at_speed(&c, we, w, RHO, G, false, &[0.0]);
+            for col in 0..2 {
+                let f = |r: usize| cplx(s.port_added_mass[r][col], s.port_damping[r][col]);
+                // moment about the demihull's own centre
+                let rows = [f(0), f(1), f(2) - f(1) * p];
+                for r in 0..3 {
+                    mean[r][col] += rows[r] / n_p as f64;
+                }
+            }
+            let dp = d[0].diffraction_port;
+            let rows = [dp[0], dp[1], dp[2] - dp[1] * p];
+            for r in 0..3 {
+                mean_f[r] += rows[r] / n_p as f64;
+            }
+        }
+        let mut worst: f64 = 0.0;
+        for col in 0..2 {
+            let scale = iso_m(col, col).norm();
+            for r in 0..3 {
+                // isolated: rows sway/heave/roll about its own centre
+                let e = (mean[r][col] - iso_m(r, col)).norm() / scale;
+                println!(
+                    "K_e p0 = {kp0}: mode {col} row {r}: twin mean {:.2} isolated {:.2} (err {e:.1e})",
+                    mean[r][col],
+                    iso_m(r, col)
+                );
+                worst = worst.max(e);
+            }
+        }
+        let scale = iso_f[1].norm();
+        for r in 0..3 {
+            let e = (mean_f[r] - iso_f[r]).norm() / scale;
+            println!(
+                "K_e p0 = {kp0}: head-sea diffraction row {r}: twin mean {:.1} isolated {:.1} (err {e:.1e})",
+                mean_f[r], iso_f[r]
+            );
+            worst = worst.max(e);
+        }
+        println!("K_e p0 = {kp0}: worst {worst:.2e}");
+        errs.push(worst);
+    }
+    assert!(errs[1] < 1e-3, "{errs:?}");
+    assert!(errs[1] < errs[0], "{errs:?}");
+}

@@ -374,57 +374,98 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
             }));
         }
     }
-    // catamaran cross-deck loads at zero speed
+    // catamaran cross-deck loads at every speed
     let mut cross_deck = Value::Null;
-    if let (Layout::Catamaran { .. }, Some(r0)) =
-        (model.hull.layout, results.iter().find(|r| r.speed_m_s == 0.0))
-    {
-        let loads = at(case, lc, key, model.cross_deck_loads(r0))?;
-        let [amp_v, amp_t, amp_m] = loads.amplitudes();
-        let [ph_v, ph_t, ph_m] = loads.phases_deg();
-        for (h, hd) in loads.headings_deg.iter().enumerate() {
-            let cols: [&[f64]; 7] = [
-                &loads.omega_rad_s,
-                &amp_v[h],
-                &ph_v[h],
-                &amp_t[h],
-                &ph_t[h],
-                &amp_m[h],
-                &ph_m[h],
-            ];
-            write_columns(
-                &dir.join(format!("cross_deck_heading_{hd}.csv")),
-                &[
+    let mut cross_deck_per_speed = Vec::new();
+    if let Layout::Catamaran { .. } = model.hull.layout {
+        let mid_st = model.hull.stations.len() / 2;
+        for (s, r) in results.iter().enumerate() {
+            let loads = at(case, lc, key, model.cross_deck_loads(r))?;
+            let [amp_v, amp_t, amp_m] = loads.amplitudes();
+            let [ph_v, ph_t, ph_m] = loads.phases_deg();
+            for (h, hd) in loads.headings_deg.iter().enumerate() {
+                let cols: [&[f64]; 8] = [
+                    &loads.omega_rad_s,
+                    &loads.omega_e_rad_s[h],
+                    &amp_v[h],
+                    &ph_v[h],
+                    &amp_t[h],
+                    &ph_t[h],
+                    &amp_m[h],
+                    &ph_m[h],
+                ];
+                let names = [
                     "omega_rad_s",
+                    "omega_e_rad_s",
                     "vertical_shear_n_per_m",
                     "vertical_shear_phase_deg",
                     "transverse_force_n_per_m",
                     "transverse_force_phase_deg",
                     "splitting_moment_n_m_per_m",
                     "splitting_moment_phase_deg",
-                ],
-                &cols,
-            )?;
+                ];
+                write_columns(
+                    &dir.join(format!("cross_deck_speed_{s}_heading_{hd}.csv")),
+                    &names,
+                    &cols,
+                )?;
+                if r.speed_m_s == 0.0 {
+                    // the zero-speed file name of earlier versions
+                    write_columns(&dir.join(format!("cross_deck_heading_{hd}.csv")), &names, &cols)?;
+                }
+            }
+            for (q, name, unit) in [
+                (0usize, "vertical_shear", "N/m"),
+                (2, "splitting_moment", "N·m/m"),
+            ] {
+                let ys = [&amp_v, &amp_t, &amp_m][q];
+                let series = loads
+                    .headings_deg
+                    .iter()
+                    .zip(ys)
+                    .map(|(hd, y)| Series {
+                        label: format!("{hd}°"),
+                        x: &omega,
+                        y,
+                    })
+                    .collect();
+                LinePlot {
+                    title: format!(
+                        "cross-deck {}, U = {:.2} m/s",
+                        name.replace('_', " "),
+                        r.speed_m_s
+                    ),
+                    x_label: "ω (rad/s)".into(),
+                    y_label: format!("{} ({unit})", name.replace('_', " ")),
+                    series,
+                }
+                .write(dir, &format!("cross_deck_{name}_speed_{s}"))?;
+            }
+            let entry = json!({
+                "speed_m_s": r.speed_m_s,
+                "layout": "[heading][omega], amplitude per unit wave amplitude, loads of the port hull on the cross structure at the centre plane (moment about the x axis at the water line)",
+                "vertical_shear_n_per_m": amp_v,
+                "transverse_force_n_per_m": amp_t,
+                "splitting_moment_n_m_per_m": amp_m,
+                "midship_station_x_m": model.hull.stations[mid_st].x_m,
+                "midship_splitting_moment_per_metre": loads.per_station[2]
+                    .iter()
+                    .map(|row| row.iter().map(|v| v[mid_st].norm()).collect::<Vec<f64>>())
+                    .collect::<Vec<_>>(),
+                "midship_vertical_shear_per_metre": loads.per_station[0]
+                    .iter()
+                    .map(|row| row.iter().map(|v| v[mid_st].norm()).collect::<Vec<f64>>())
+                    .collect::<Vec<_>>(),
+            });
+            if r.speed_m_s == 0.0 && cross_deck.is_null() {
+                cross_deck = entry.clone();
+            }
+            cross_deck_per_speed.push(entry);
         }
-        cross_deck = json!({
-            "speed_m_s": 0.0,
-            "layout": "[heading][omega], amplitude per unit wave amplitude, loads of the port hull on the cross structure at the centre plane (moment about the x axis at the water line)",
-            "vertical_shear_n_per_m": amp_v,
-            "transverse_force_n_per_m": amp_t,
-            "splitting_moment_n_m_per_m": amp_m,
-            "midship_station_x_m": model.hull.stations[model.hull.stations.len() / 2].x_m,
-            "midship_splitting_moment_per_metre": loads.per_station[2]
-                .iter()
-                .map(|row| row.iter().map(|v| v[model.hull.stations.len() / 2].norm()).collect::<Vec<f64>>())
-                .collect::<Vec<_>>(),
-            "midship_vertical_shear_per_metre": loads.per_station[0]
-                .iter()
-                .map(|row| row.iter().map(|v| v[model.hull.stations.len() / 2].norm()).collect::<Vec<f64>>())
-                .collect::<Vec<_>>(),
-        });
     }
     let summary = json!({
         "cross_deck": cross_deck,
+        "cross_deck_per_speed": cross_deck_per_speed,
         "rao": {
             "omega_rad_s": omega,
             "headings_deg": spec.headings_deg,

@@ -409,15 +409,32 @@ pub fn solve_frequency(body: &BemBody, spec: &AnalysisSpec, omega: f64) -> Resul
                             p
                         })
                         .collect();
+                    // first-order fluid force: M ẍ less the external spring and damper forces
+                    let xi = &rao[ib];
+                    let fluid_force: [C; 6] = std::array::from_fn(|i| {
+                        (0..6)
+                            .map(|j| {
+                                (-omega * omega * spec.mass_matrix[i][j]
+                                    + spec.external_stiffness[i][j]
+                                    + C::new(0.0, omega * spec.external_damping[i][j]))
+                                    * xi[j]
+                            })
+                            .sum()
+                    });
+                    let first_order = drift::FirstOrderBody {
+                        rao: *xi,
+                        fluid_force,
+                        mass_kg: spec.mass_matrix[0][0],
+                        cog_m: spec.cog_m,
+                    };
                     drift::near_field(
                         body,
                         &sol,
                         &incident[ib],
                         6 + ib,
-                        &rao[ib],
+                        &first_order,
                         omega,
                         water,
-                        &spec.mass_matrix,
                         &segments,
                         &total,
                     )

@@ -38,10 +38,40 @@
 //!
 //! with ζ_r = −(iω/g) φ̂ − X̂₃ at the waterline (φ̂ evaluated at the waterline
 //! segment midpoints from the source distribution, not at the top-row
-//! centroids), φ̂ the total first-order potential, N the generalised normal and
-//! F̂₁ = −ω² M ξ̂ (force and moment parts rotated separately; external springs or
-//! dampers are not in F̂₁, so term IV is incomplete for moored bodies). The second-order hydrostatic terms of heave, roll
-//! and pitch are not included; surge, sway and yaw are complete.
+//! centroids), φ̂ the total first-order potential and N the generalised normal.
+//!
+//! Term IV is Pinkster's ∫∫ p⁽¹⁾ N⁽¹⁾ dS, the first-order pressure on the first-order
+//! change of the normal, N⁽¹⁾ = (α × n, ξ × n + α × (x × n)):
+//!
+//! ```text
+//! IV = ⟨α × F_p⟩,  ⟨α × M_p + ξ × F₁⟩,
+//! F_p = F₁ − ρg∇ α × e_z,
+//! M_p = M₁ − ρg α × Q − ρg∇ ξ × e_z + m g (ξ + α × x_G) × e_z,
+//! ```
+//!
+//! with (F₁, M₁) = Mẍ less the external (mooring) forces, i.e. the first-order
+//! fluid + gravity force and moment about the origin (−ω²Mξ̂ for a free body),
+//! ∇ the displaced volume, Q = ∫∫ z (x × n) dS = ∇ x_B × e_z, m and x_G the mass and
+//! centre of gravity: F_p, M_p are the first-order *pressure* force on the mean
+//! surface, i.e. the fluid force without the part of the hydrostatic force that
+//! comes from rotating the mean-position normals (the ρg∇ terms) and
+//! the first-order gravity moment. (The moment's ξ × F_p is completed to ξ × F₁ by
+//! the p⁽⁰⁾N⁽²⁾ part ρg∇ ξ × (α × e_z).)
+//!
+//! Term V, the second-order hydrostatic terms: the hydrostatic pressure −ρgz on
+//! the mean wetted surface moved to second order, x → x + X⁽¹⁾ + H x, n → n + α × n + H n,
+//! with H = ½A² (A the skew matrix of the rotation vector α: the second-order part
+//! of the rotation matrix exp A; second-order motions themselves excluded, as
+//! usual — they are the response to this force):
+//!
+//! ```text
+//! V = ρg Σ_j ⟨H⟩₃ⱼ ∫∫ x_j n dS + ρg∇ ⟨H⟩ e_z,    ρg Σ_j ⟨H⟩₃ⱼ ∫∫ x_j (x × n) dS + ρg ⟨H⟩ Q,
+//! ```
+//!
+//! ⟨H⟩ = ½(P − tr P · I), P_ij = ⟨α_i α_j⟩. Together IV and V reduce, for the vertical
+//! force, to −½ρg A_wp (⟨α₄α₆⟩ x_f + ⟨α₅α₆⟩ y_f) + …; they are checked against the
+//! exact mean buoyancy of a body moved in still water (tests/drift.rs). All means
+//! ⟨ab⟩ = ½ Re(â b̂*).
 
 use std::f64::consts::PI;
 
@@ -126,6 +156,19 @@ pub fn waterline_segments(body: &BemBody) -> Vec<(usize, [f64; 3], f64)> {
     out
 }
 
+/// The rigid-body data of the near-field terms IV and V.
+#[derive(Debug, Clone, Copy)]
+pub struct FirstOrderBody {
+    /// RAO (ξ, α) per unit amplitude, about the origin.
+    pub rao: [C; 6],
+    /// First-order fluid + gravity force and moment about the origin, per unit
+    /// amplitude: M ẍ less the external spring and damper forces (−ω²Mξ̂ for a
+    /// free body; −Cξ̂ for a body moved slowly in still water).
+    pub fluid_force: [C; 6],
+    pub mass_kg: f64,
+    pub cog_m: [f64; 3],
+}
+
 /// Near-field drift, all 6 DOF (module docs); `waterline` from
 /// [`waterline_segments`] and `waterline_phi` the total first-order potential at
 /// their midpoints.
@@ -135,10 +178,9 @@ pub fn near_field(
     sol: &FieldSolution,
     incident: &[(C, [C; 3])],
     diffraction_index: usize,
-    rao: &[C; 6],
+    motion_data: &FirstOrderBody,
     omega: f64,
     water: &Water,
-    mass_matrix: &[[f64; 6]; 6],
     waterline: &[(usize, [f64; 3], f64)],
     waterline_phi: &[C],
 ) -> Result<[f64; 6]> {
@@ -148,6 +190,7 @@ pub fn near_field(
         .velocity
         .as_ref()
         .ok_or_else(|| moorsim_core::Error::invalid("drift", "near-field drift needs the body velocities"))?;
+    let rao = &motion_data.rao;
     let iw = C::new(0.0, omega);
     let xt = [rao[0], rao[1], rao[2]];
     let al = [rao[3], rao[4], rao[5]];
@@ -180,39 +223,133 @@ pub fn near_field(
         }
     }
     // I waterline
-    for (&(j, xm, l), &phi) in waterline.iter().zip(waterline_phi) {
-        let el = &body.elements[j];
-        let n = el.flat.normal;
-        let eta = C::new(0.0, -omega / g) * phi;
-        let zr = eta - motion(xm)[2];
-        let flare = (1.0 - n[2] * n[2]).sqrt().max(0.1);
-        let nn = [n[0], n[1], n[2]];
-        let rn = cross(xm, nn);
-        let gnorm = [nn[0], nn[1], nn[2], rn[0], rn[1], rn[2]];
-        for k in 0..6 {
-            f[k] -= 0.25 * rho * g * zr.norm_sqr() * gnorm[k] / flare * l;
-        }
+    let zr: Vec<C> = waterline
+        .iter()
+        .zip(waterline_phi)
+        .map(|(&(_, xm, _), &phi)| C::new(0.0, -omega / g) * phi - motion(xm)[2])
+        .collect();
+    let wl = waterline_term(body, waterline, &zr, rho, g);
+    for k in 0..6 {
+        f[k] += wl[k];
     }
-    // IV rotation × first-order inertia force (−ω² M ξ)
-    let mut f1 = [C::new(0.0, 0.0); 6];
-    for (i, fi) in f1.iter_mut().enumerate() {
-        for (j, r) in rao.iter().enumerate() {
-            *fi += -omega * omega * mass_matrix[i][j] * r;
-        }
-    }
-    let rot = |v: [C; 3]| -> [f64; 3] {
-        let vc = [v[0].conj(), v[1].conj(), v[2].conj()];
-        [
-            0.5 * (al[1] * vc[2] - al[2] * vc[1]).re,
-            0.5 * (al[2] * vc[0] - al[0] * vc[2]).re,
-            0.5 * (al[0] * vc[1] - al[1] * vc[0]).re,
-        ]
-    };
-    let r_f = rot([f1[0], f1[1], f1[2]]);
-    let r_m = rot([f1[3], f1[4], f1[5]]);
-    for c in 0..3 {
-        f[c] += r_f[c];
-        f[3 + c] += r_m[c];
+    let (iv, v) = rotation_and_hydrostatic_terms(body, motion_data, rho, g);
+    for k in 0..6 {
+        f[k] += iv[k] + v[k];
     }
     Ok(f)
+}
+
+/// ⟨a × b⟩ = ½ Re(â × b̂*).
+fn mean_cross(a: [C; 3], b: [C; 3]) -> [f64; 3] {
+    let c = |x: C, y: C| (x * y.conj()).re;
+    [
+        0.5 * (c(a[1], b[2]) - c(a[2], b[1])),
+        0.5 * (c(a[2], b[0]) - c(a[0], b[2])),
+        0.5 * (c(a[0], b[1]) - c(a[1], b[0])),
+    ]
+}
+
+fn cross_c(a: [C; 3], b: [C; 3]) -> [C; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn real_c(v: [f64; 3]) -> [C; 3] {
+    [C::new(v[0], 0.0), C::new(v[1], 0.0), C::new(v[2], 0.0)]
+}
+
+/// Terms IV (∫∫p⁽¹⁾N⁽¹⁾) and V (second-order hydrostatics) of the module docs,
+/// per unit amplitude squared.
+pub fn rotation_and_hydrostatic_terms(
+    body: &BemBody,
+    m: &FirstOrderBody,
+    rho: f64,
+    g: f64,
+) -> ([f64; 6], [f64; 6]) {
+    let rho_g = rho * g;
+    let xi = [m.rao[0], m.rao[1], m.rao[2]];
+    let al = [m.rao[3], m.rao[4], m.rao[5]];
+    // mean-surface integrals: ∇ = ∫ z n_z, Q = ∫ z (x × n), W_j = ∫ x_j n, Y_j = ∫ x_j (x × n)
+    let (mut vol, mut q) = (0.0, [0.0; 3]);
+    let mut w = [[0.0; 3]; 3];
+    let mut y = [[0.0; 3]; 3];
+    for j in body.body_indices() {
+        let p = &body.elements[j].flat;
+        let (x, n, a) = (p.centroid, p.normal, p.area);
+        let xn = cross(x, n);
+        vol += a * x[2] * n[2];
+        for c in 0..3 {
+            q[c] += a * x[2] * xn[c];
+            for d in 0..3 {
+                w[d][c] += a * x[d] * n[c];
+                y[d][c] += a * x[d] * xn[c];
+            }
+        }
+    }
+    // ⟨H⟩ = ½(P − tr P I), P_ij = ⟨α_i α_j⟩
+    let pm: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| 0.5 * (al[i] * al[j].conj()).re));
+    let tr = pm[0][0] + pm[1][1] + pm[2][2];
+    let h: [[f64; 3]; 3] =
+        std::array::from_fn(|i| std::array::from_fn(|j| 0.5 * (pm[i][j] - if i == j { tr } else { 0.0 })));
+    let ez = [0.0, 0.0, 1.0];
+    // IV: F_p = F₁ − ρg∇ α × e_z; M_p = M₁ − ρg α × Q − ρg∇ ξ × e_z + m g (ξ + α × x_G) × e_z
+    let f1 = [m.fluid_force[0], m.fluid_force[1], m.fluid_force[2]];
+    let m1 = [m.fluid_force[3], m.fluid_force[4], m.fluid_force[5]];
+    let a_ez = cross_c(al, real_c(ez));
+    let fp: [C; 3] = std::array::from_fn(|c| f1[c] - a_ez[c] * (rho_g * vol));
+    let a_q = cross_c(al, real_c(q));
+    let xi_ez = cross_c(xi, real_c(ez));
+    let a_xg = cross_c(al, real_c(m.cog_m));
+    let xg_t: [C; 3] = std::array::from_fn(|c| xi[c] + a_xg[c]);
+    let grav = cross_c(xg_t, real_c(ez));
+    let mp: [C; 3] = std::array::from_fn(|c| {
+        m1[c] - a_q[c] * rho_g - xi_ez[c] * (rho_g * vol) + grav[c] * (m.mass_kg * g)
+    });
+    let f_iv = mean_cross(al, fp);
+    let m_a = mean_cross(al, mp);
+    // ξ × F_p plus the p⁽⁰⁾N⁽²⁾ part ρg∇ ξ × (α × e_z) of V: together ξ × F₁
+    let m_x = mean_cross(xi, f1);
+    let iv = [
+        f_iv[0],
+        f_iv[1],
+        f_iv[2],
+        m_a[0] + m_x[0],
+        m_a[1] + m_x[1],
+        m_a[2] + m_x[2],
+    ];
+    // V
+    let mut v = [0.0; 6];
+    for c in 0..3 {
+        let hw: f64 = (0..3).map(|j| h[2][j] * w[j][c]).sum();
+        let hy: f64 = (0..3).map(|j| h[2][j] * y[j][c]).sum();
+        let hq: f64 = (0..3).map(|j| h[c][j] * q[j]).sum();
+        v[c] = rho_g * (hw + vol * h[c][2]);
+        v[3 + c] = rho_g * (hy + hq);
+    }
+    (iv, v)
+}
+
+/// Term I, −(ρg/4) ∮ |ζ_r|² N/√(1−n_z²) dl, from the relative elevation `zr` at
+/// the midpoints of the `waterline` segments ([`waterline_segments`]).
+pub fn waterline_term(
+    body: &BemBody,
+    waterline: &[(usize, [f64; 3], f64)],
+    zr: &[C],
+    rho: f64,
+    g: f64,
+) -> [f64; 6] {
+    let mut f = [0.0; 6];
+    for (&(j, xm, l), z) in waterline.iter().zip(zr) {
+        let n = body.elements[j].flat.normal;
+        let flare = (1.0 - n[2] * n[2]).sqrt().max(0.1);
+        let rn = cross(xm, n);
+        let gnorm = [n[0], n[1], n[2], rn[0], rn[1], rn[2]];
+        for k in 0..6 {
+            f[k] -= 0.25 * rho * g * z.norm_sqr() * gnorm[k] / flare * l;
+        }
+    }
+    f
 }

@@ -64,6 +64,27 @@ fn frequency_4096_panels(bencher: divan::Bencher) {
     bencher.bench(|| solve_frequency(&b, &s, omega).expect("solve"));
 }
 
+/// The potential formulation, 1024 panels (the accuracy of ≈ 4× the panels of
+/// the source formulation, docs/validation/bem.md).
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn frequency_1024_panels_potential(bencher: divan::Bencher) {
+    let b = body(64, 16);
+    let mut s = spec();
+    s.settings.formulation = moorsim_bem::solver::Formulation::Potential;
+    let omega = s.omega_rad_s[0];
+    bencher.bench(|| solve_frequency(&b, &s, omega).expect("solve"));
+}
+
+/// The potential formulation, 4096 panels.
+#[divan::bench(sample_count = 2, sample_size = 1)]
+fn frequency_4096_panels_potential(bencher: divan::Bencher) {
+    let b = body(128, 32);
+    let mut s = spec();
+    s.settings.formulation = moorsim_bem::solver::Formulation::Potential;
+    let omega = s.omega_rad_s[0];
+    bencher.bench(|| solve_frequency(&b, &s, omega).expect("solve"));
+}
+
 /// Assembly alone (normal-derivative and potential matrices), 1024 panels.
 #[divan::bench(sample_count = 5, sample_size = 1)]
 fn assembly_1024_panels(bencher: divan::Bencher) {

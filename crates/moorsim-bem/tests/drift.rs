@@ -165,3 +165,50 @@ fn fixed_cylinder_far_and_near_field_drift() {
         assert!(rel < 0.05, "ω {omega}: far {} near {}", ff[0][0], nf[0][0]);
     }
 }
+
+/// Fixed box barge 40 × 10 × 5 m, ω = 1.2 rad/s (λ = 43 m, below the first
+/// irregular frequency 1.85 rad/s: no lid), headings 180°, 135°, 90°: far vs
+/// near field within the 5 % for F_x and F_y on a fine mesh with
+/// cosine spacing towards the edges (120 × 30 × 15 panels, 8100, 2025 stored
+/// with both symmetry planes). The box's sharp edges make the near field's
+/// velocity-squared term converge slowly: with uniform panels the beam-sea
+/// F_y is +5.4 % at 900 and +7.1 % at 4000 panels at this frequency, and
+/// +16 %/+14 % at ω = 0.8 (docs/validation/bem.md). The yaw moment at 135° is
+/// printed, not asserted: −18.6 % here (−26 % at 3600 panels), still converging.
+#[test]
+fn fixed_box_far_and_near_field_drift_on_an_edge_refined_mesh() {
+    use moorsim_mesh::generators::{Spacing, box_barge_spaced};
+    let half = box_barge_spaced(40.0, 10.0, 5.0, 120, 30, 15, true, Spacing::Cosine).expect("box");
+    let quarter = half
+        .symmetric_part(moorsim_mesh::Symmetry {
+            yz_plane: true,
+            ..half.symmetry
+        })
+        .expect("symmetric box");
+    let omega = 1.2;
+    let headings = vec![180.0, 135.0, 90.0];
+    let (ff, nf) = fixed_far_near(&quarter, false, omega, headings.clone());
+    for (ib, h) in headings.iter().enumerate() {
+        let scale = ff[ib][0].hypot(ff[ib][1]);
+        for k in [0, 1, 5] {
+            if ff[ib][k].abs() > 1e-3 * scale {
+                let rel = (nf[ib][k] - ff[ib][k]) / ff[ib][k].abs();
+                println!(
+                    "fixed box ω {omega} heading {h} dof {}: far {:.5e} near {:.5e} ({:+.2} %)",
+                    k + 1,
+                    ff[ib][k],
+                    nf[ib][k],
+                    100.0 * rel
+                );
+                if k < 2 {
+                    assert!(
+                        rel.abs() < 0.05,
+                        "heading {h} dof {k}: far {} near {}",
+                        ff[ib][k],
+                        nf[ib][k]
+                    );
+                }
+            }
+        }
+    }
+}

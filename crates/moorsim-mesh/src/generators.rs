@@ -165,7 +165,8 @@ fn require_even(what: &str, n: usize) -> Result<usize> {
 /// A rectangular box barge: length `length_m` along x, beam `beam_m` along y,
 /// draft `draft_m`; x ∈ [−L/2, L/2], y ∈ [−B/2, B/2], z ∈ [−T, 0]. `nx`, `ny`
 /// (even), `nz` panels along, across and down; the bottom has nx × ny panels,
-/// each side nx × nz, each end ny × nz.
+/// each side nx × nz, each end ny × nz. Uniform panels ([`box_barge_spaced`]
+/// for panels refined towards the edges).
 pub fn box_barge(
     length_m: f64,
     beam_m: f64,
@@ -175,15 +176,67 @@ pub fn box_barge(
     nz: usize,
     half: bool,
 ) -> Result<Mesh> {
+    box_barge_spaced(length_m, beam_m, draft_m, nx, ny, nz, half, Spacing::Uniform)
+}
+
+/// The distribution of panel edges along a side of a generated body.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Spacing {
+    /// Equal panels.
+    #[default]
+    Uniform,
+    /// Cosine (Chebyshev) spacing, fine at both ends of every side: at the
+    /// sharp edges of a box, where the flow is singular (|∇φ| ~ r^(−1/3)) and the
+    /// near-field drift's velocity-squared term converges slowly on uniform
+    /// panels (docs/validation/bem.md).
+    Cosine,
+}
+
+impl Spacing {
+    /// Point `i` of `n` between `a` and `b` (both ends refined for Cosine).
+    fn point(self, a: f64, b: f64, i: usize, n: usize) -> f64 {
+        let t = i as f64 / n as f64;
+        let s = match self {
+            Spacing::Uniform => t,
+            Spacing::Cosine => 0.5 * (1.0 - (PI * t).cos()),
+        };
+        a + (b - a) * s
+    }
+
+    /// Point `i` of `n` between a symmetry plane at `a` and an edge at `b`
+    /// (refined towards `b` only for Cosine: the mirror image completes the side).
+    fn point_to_edge(self, a: f64, b: f64, i: usize, n: usize) -> f64 {
+        let t = i as f64 / n as f64;
+        let s = match self {
+            Spacing::Uniform => t,
+            Spacing::Cosine => (0.5 * PI * t).sin(),
+        };
+        a + (b - a) * s
+    }
+}
+
+/// [`box_barge`] with the panel `spacing` along every side.
+#[allow(clippy::too_many_arguments)]
+pub fn box_barge_spaced(
+    length_m: f64,
+    beam_m: f64,
+    draft_m: f64,
+    nx: usize,
+    ny: usize,
+    nz: usize,
+    half: bool,
+    spacing: Spacing,
+) -> Result<Mesh> {
     let l = require_positive("length_m", length_m)?;
     let b = require_positive("beam_m", beam_m)?;
     let t = require_positive("draft_m", draft_m)?;
     let nx = require_count("panels_along", nx, 1)?;
     let nyh = require_even("panels_across", ny)? / 2;
     let nz = require_count("panels_depth", nz, 1)?;
-    let x = |i: usize| -0.5 * l + l * i as f64 / nx as f64;
-    let y = |j: usize| 0.5 * b * j as f64 / nyh as f64;
-    let z = |k: usize| -t + t * k as f64 / nz as f64;
+    let x = |i: usize| spacing.point(-0.5 * l, 0.5 * l, i, nx);
+    let y = |j: usize| spacing.point_to_edge(0.0, 0.5 * b, j, nyh);
+    let z = |k: usize| spacing.point(-t, 0.0, k, nz);
     let mut m = Builder::new();
     // Bottom (normal −z): u = y, v = x.
     m.patch(nyh, nx, |j, i| [x(i), y(j), -t]);
@@ -568,6 +621,9 @@ pub enum MeshGenerator {
         panels_along: usize,
         panels_across: usize,
         panels_depth: usize,
+        /// "uniform" (default) or "cosine" (refined towards the edges).
+        #[serde(default)]
+        spacing: Spacing,
         #[serde(default)]
         xz_symmetry: bool,
         #[serde(default)]
@@ -683,9 +739,10 @@ impl MeshGenerator {
                 panels_along,
                 panels_across,
                 panels_depth,
+                spacing,
                 xz_symmetry,
                 ..
-            } => box_barge(
+            } => box_barge_spaced(
                 *length_m,
                 *beam_m,
                 *draft_m,
@@ -693,6 +750,7 @@ impl MeshGenerator {
                 *panels_across,
                 *panels_depth,
                 *xz_symmetry,
+                *spacing,
             ),
             MeshGenerator::Cylinder {
                 radius_m,
@@ -766,6 +824,35 @@ impl MeshGenerator {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Cosine spacing: the same exact box (volume, waterplane, closed, outward,
+    /// fore–aft symmetric) with the edge panels (1 − cos(π/n))/2 of a side long,
+    /// 0.6 % of the side for n = 20 against 5 % uniform.
+    #[test]
+    fn cosine_spaced_box_is_the_same_box_with_fine_edge_panels() {
+        let spec: MeshGenerator = toml::from_str(
+            "type = \"box\"\nlength_m = 40.0\nbeam_m = 10.0\ndraft_m = 5.0\npanels_along = 20\npanels_across = 10\npanels_depth = 6\nspacing = \"cosine\"\nxz_symmetry = true\nyz_symmetry = true\n",
+        )
+        .unwrap();
+        let q = spec.build().unwrap();
+        q.check().unwrap();
+        let h = crate::Hydrostatics::compute(&q, 1025.0, 9.81, [0.0; 3], None).unwrap();
+        assert!((h.volume_m3 - 2000.0).abs() < 1e-9 * 2000.0, "{}", h.volume_m3);
+        assert!((h.waterplane_area_m2 - 400.0).abs() < 1e-9 * 400.0);
+        let xs: Vec<f64> = (0..=20)
+            .map(|i| Spacing::Cosine.point(-20.0, 20.0, i, 20))
+            .collect();
+        let edge = xs[1] - xs[0];
+        assert!((edge - 40.0 * 0.5 * (1.0 - (PI / 20.0).cos())).abs() < 1e-12);
+        assert!((xs[10]).abs() < 1e-12 && (xs[20] - 20.0).abs() < 1e-12);
+        assert!(edge < 0.007 * 40.0);
+        let e = toml::from_str::<MeshGenerator>(
+            "type = \"box\"\nlength_m = 4.0\nbeam_m = 2.0\ndraft_m = 1.0\npanels_along = 2\npanels_across = 2\npanels_depth = 1\nspacing = \"log\"\n",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("log") && e.contains("cosine"), "{e}");
+    }
 
     #[test]
     fn generators_from_toml_tables() {

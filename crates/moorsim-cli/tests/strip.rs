@@ -215,6 +215,29 @@ fn ikeda_roll_damping_from_the_case() {
         .as_f64()
         .expect("bilge keel");
     assert!(bk > 0.0);
+    let bkh = s["load_cases"][0]["strip"]["roll_ikeda_per_speed"][0]["bilge_keel_hull_pressure_n_m_s_rad"]
+        .as_f64()
+        .expect("bilge keel hull pressure");
+    assert!(bkh > 0.0);
+    // catamaran: the demihull heave drag coefficient is required, and used
+    let cat = ik.replace(
+        "kg_m = 2.0",
+        "kg_m = 2.0\ndemihull_separation_m = 30.0\nroll_radius_of_gyration_m = 16.0",
+    );
+    let (ok, err, _) = run_box_case("ikeda-cat-missing", &cat, true);
+    assert!(!ok);
+    assert!(err.contains("demihull_heave_drag_coefficient"), "{err}");
+    let cat = cat.replace(
+        "ikeda_roll_amplitude_deg = 10.0",
+        "ikeda_roll_amplitude_deg = 10.0\ndemihull_heave_drag_coefficient = 2.5",
+    );
+    let (ok, err, out) = run_box_case("ikeda-cat", &cat, true);
+    assert!(ok, "{err}");
+    let s = summary(&out);
+    let c = &s["load_cases"][0]["strip"]["roll_ikeda_per_speed"][0];
+    println!("box catamaran Ikeda: {c}");
+    let heave = c["demihull_heave_drag_n_m_s_rad"].as_f64().expect("heave drag");
+    assert!(heave > c["eddy_n_m_s_rad"].as_f64().expect("eddy"));
     let half = ik.replace(
         "ikeda_roll_amplitude_deg = 10.0",
         "ikeda_roll_amplitude_deg = 10.0\nbilge_keel_breadth_m = 0.4",

@@ -4,8 +4,7 @@
 //! Recommended Procedure 7.5-02-07-04.5, 2011, §2.2.2–2.2.4): skin friction,
 //! eddy making and hull lift, each as an equivalent linear damping
 //! coefficient B (N·m·s/rad) at roll frequency ω and amplitude φ_a. The wave
-//! (potential) part comes from the strip sections themselves; bilge keels are
-//! not modelled.
+//! (potential) part comes from the strip sections themselves.
 //!
 //! Notation: L length, B beam, d draft, C_b block coefficient, OG the height
 //! of the water line above the roll axis G (OG = −z_G, positive when G is
@@ -39,9 +38,41 @@
 //!   distance of the keel from the roll axis
 //!   r_b = d√[(H₀ − 0.293R/d)² + (1 − OG/d − 0.293R/d)²]
 //!   (from M = ½ρC_D b_BK (f r_b φ̇)|f r_b φ̇| r_b per keel, linearised with
-//!   8/(3π)ωφ_a, two keels). The hull-pressure component B_BKH behind the
-//!   keels and the keels' wave/lift parts are **not** included, so this
-//!   underestimates bilge-keel damping.
+//!   8/(3π)ωφ_a, two keels).
+//! - Bilge keels, hull-pressure component (Ikeda, Komatsu, Himeno & Tanaka
+//!   1976; Himeno 1981 §3.5; ITTC 2011 §2.2.5.1): the pressure the keels
+//!   create on the hull, C_p⁺ = 1.2 in front of a keel (decreasing linearly
+//!   along the girth to zero at the keel centre line and at the water line)
+//!   and C_p⁻ = −22.5 b_BK/(π r_b φ_a f) − 1.2 behind it over the girth
+//!   length S₀ = 0.3π f r_b φ_a + 1.95 b_BK, per unit length
+//!   B_H' = (4/3π) ρ r_b² d² ω φ_a f² (−A C_p⁻ + B C_p⁺) with
+//!   m₁ = R/d, m₂ = OG/d, m₃ = 1 − m₁ − m₂, m₄ = H₀ − m₁,
+//!   m₅ = [0.414H₀ + 0.0651m₁² − (0.382H₀ + 0.0106)m₁]/[(H₀ − 0.215m₁)(1 − 0.215m₁)],
+//!   m₆ = [0.414H₀ + 0.0651m₁² − (0.382 + 0.0106H₀)m₁]/[(H₀ − 0.215m₁)(1 − 0.215m₁)],
+//!   m₇ = S₀/d − π m₁/4 and m₈ = m₇ + 0.414 m₁ when S₀ > πR/4, else m₇ = 0,
+//!   m₈ = 1.414 m₁ (1 − cos(S₀/R)),
+//!   A = (m₃ + m₄)m₈ − m₇², B = m₄³/[3(H₀ − 0.215m₁)] + (1 − m₁)²(2m₃ − m₂)/[6(1 −
+//!   0.215m₁)] + m₁(m₃m₅ + m₄m₆): A and B are the girth integrals of that pressure
+//!   model times the lever about the roll axis over a section with a flat
+//!   bottom and side and a bilge arc of radius R (checked by quadrature in
+//!   the tests; m₅, m₆ are Ikeda's fit of the arc part). The keels' wave
+//!   component B_BKW is **not** included: Ikeda's method treats it as small
+//!   against B_N + B_H (the keels sit deep at the bilge, where the
+//!   wave-making of the roll motion is weak); no formula for it was
+//!   available to us.
+//! - Catamarans (multi-hull): each demihull's own friction, eddy, lift and
+//!   bilge-keel terms about its own centre line (the monohull formulas on
+//!   the demihull, roll axis at the same height), doubled, plus the
+//!   cross-flow drag of each demihull's vertical velocity ±p φ̇ at the arm
+//!   p, the dominant viscous term of a catamaran in roll (the eddy-making
+//!   damping of a heaving section, Ikeda's own model being a drag law
+//!   ½ρC_D B|w|w per unit length): per hull and length
+//!   M = p · ½ρ C_D B(x) (pφ̇)|pφ̇|, linearised with Lorentz' 8/(3π) at the
+//!   roll amplitude, B_HD = 2 · (8/3π) (ρ/2) C_D p³ ω φ_a ∫B(x) dx. C_D is
+//!   the user's heave cross-flow drag coefficient of the demihull section
+//!   (no default: it depends on the section shape and the
+//!   Keulegan–Carpenter number 2πpφ_a/B; ITTC 2011 §2.4 gives
+//!   multi-hull components, which were not available to us to compare).
 
 use moorsim_core::error::{Error, Result};
 use moorsim_core::quadrature::trapezoid;
@@ -56,8 +87,12 @@ pub struct IkedaRoll {
     pub roll_amplitude_rad: f64,
     /// Kinematic viscosity ν, m²/s.
     pub kinematic_viscosity_m2_s: f64,
-    /// A pair of bilge keels (normal-force component only), or none.
+    /// A pair of bilge keels (per demihull for a catamaran), or none.
     pub bilge_keels: Option<BilgeKeels>,
+    /// Catamarans: the cross-flow drag coefficient C_D of a demihull section
+    /// heaving with the roll velocity ±pφ̇ (required for catamarans, unused
+    /// for monohulls).
+    pub demihull_heave_drag_coefficient: Option<f64>,
 }
 
 /// A pair of bilge keels centred at midship.
@@ -77,13 +112,22 @@ pub struct IkedaComponents {
     pub lift: f64,
     /// Normal-force component of the bilge keels (0 without keels).
     pub bilge_keel_normal: f64,
+    /// Hull-pressure component of the bilge keels (0 without keels).
+    pub bilge_keel_hull_pressure: f64,
+    /// Catamarans: the cross-flow drag of the demihulls' vertical motion ±pφ̇ (0 for monohulls).
+    pub demihull_heave_drag: f64,
     /// Stations whose (B, d, σ) has no Lewis form: they add no eddy damping.
     pub stations_without_lewis_form: usize,
 }
 
 impl IkedaComponents {
     pub fn total(&self) -> f64 {
-        self.friction + self.eddy + self.lift + self.bilge_keel_normal
+        self.friction
+            + self.eddy
+            + self.lift
+            + self.bilge_keel_normal
+            + self.bilge_keel_hull_pressure
+            + self.demihull_heave_drag
     }
 }
 
@@ -149,6 +193,29 @@ pub fn eddy_coefficient(beam_m: f64, draft_m: f64, sigma: f64, og_m: f64) -> Opt
     Some(c_r.max(0.0))
 }
 
+/// The girth integrals (A, B) of Ikeda's bilge-keel hull-pressure model
+/// (module docs): `h0` = B/2d, `m1` = R/d, `m2` = OG/d, `s0_over_d` = S₀/d.
+pub fn bilge_keel_pressure_integrals(h0: f64, m1: f64, m2: f64, s0_over_d: f64) -> (f64, f64) {
+    let pi = std::f64::consts::PI;
+    let m3 = 1.0 - m1 - m2;
+    let m4 = h0 - m1;
+    let den = (h0 - 0.215 * m1) * (1.0 - 0.215 * m1);
+    let m5 = (0.414 * h0 + 0.0651 * m1 * m1 - (0.382 * h0 + 0.0106) * m1) / den;
+    let m6 = (0.414 * h0 + 0.0651 * m1 * m1 - (0.382 + 0.0106 * h0) * m1) / den;
+    let (m7, m8) = if s0_over_d > 0.25 * pi * m1 {
+        let m7 = s0_over_d - 0.25 * pi * m1;
+        (m7, m7 + 0.414 * m1)
+    } else {
+        let c = if m1 > 0.0 { (s0_over_d / m1).cos() } else { 1.0 };
+        (0.0, 1.414 * m1 * (1.0 - c))
+    };
+    let a = (m3 + m4) * m8 - m7 * m7;
+    let b = m4.powi(3) / (3.0 * (h0 - 0.215 * m1))
+        + (1.0 - m1).powi(2) * (2.0 * m3 - m2) / (6.0 * (1.0 - 0.215 * m1))
+        + m1 * (m3 * m5 + m4 * m6);
+    (a, b)
+}
+
 /// Ikeda's friction, eddy and lift roll damping of a monohull at roll
 /// frequency `omega_rad_s`, speed `speed_m_s`, roll axis at height `zg_m`
 /// (z up from the water line).
@@ -160,11 +227,47 @@ pub fn components(
     omega_rad_s: f64,
     speed_m_s: f64,
 ) -> Result<IkedaComponents> {
-    if !matches!(hull.layout, Layout::Monohull) {
-        return Err(Error::invalid(
-            "roll damping",
-            "Ikeda's component method is implemented for monohulls only; give a linear roll damping for catamarans",
-        ));
+    if let Layout::Catamaran { half_separation_m: p } = hull.layout {
+        let Some(c_d) = input.demihull_heave_drag_coefficient else {
+            return Err(Error::invalid(
+                "roll damping",
+                "Ikeda's roll damping of a catamaran needs the demihull heave cross-flow drag coefficient",
+            ));
+        };
+        if !(c_d > 0.0 && c_d.is_finite()) {
+            return Err(Error::invalid(
+                "roll damping",
+                format!("the demihull heave drag coefficient {c_d} must be positive"),
+            ));
+        }
+        let demihull = Hull {
+            layout: Layout::Monohull,
+            ..hull.clone()
+        };
+        let own = components(&demihull, input, rho_kg_m3, zg_m, omega_rad_s, speed_m_s)?;
+        let x = hull.x();
+        let breadths: Vec<f64> = hull
+            .stations
+            .iter()
+            .map(|s| 2.0 * s.section.half_breadth_waterline())
+            .collect();
+        let heave = 2.0 * 8.0 / (3.0 * std::f64::consts::PI)
+            * 0.5
+            * rho_kg_m3
+            * c_d
+            * p.powi(3)
+            * omega_rad_s
+            * input.roll_amplitude_rad
+            * trapezoid(&x, &breadths);
+        return Ok(IkedaComponents {
+            friction: 2.0 * own.friction,
+            eddy: 2.0 * own.eddy,
+            lift: 2.0 * own.lift,
+            bilge_keel_normal: 2.0 * own.bilge_keel_normal,
+            bilge_keel_hull_pressure: 2.0 * own.bilge_keel_hull_pressure,
+            demihull_heave_drag: heave,
+            stations_without_lewis_form: own.stations_without_lewis_form,
+        });
     }
     let phi = input.roll_amplitude_rad;
     let nu = input.kinematic_viscosity_m2_s;
@@ -259,6 +362,7 @@ pub fn components(
         0.5 * rho_kg_m3 * l * d * u * k_n * l0 * lr * (1.0 - 1.4 * og / lr + 0.7 * og * og / (l0 * lr));
     // bilge keels: normal-force component over the stations within l_BK/2 of midship
     let mut bilge_keel_normal = 0.0;
+    let mut bilge_keel_hull_pressure = 0.0;
     if let Some(bk) = input.bilge_keels {
         if !(bk.breadth_m > 0.0 && bk.length_m > 0.0) {
             return Err(Error::invalid(
@@ -267,11 +371,11 @@ pub fn components(
             ));
         }
         let xm = 0.5 * (x[0] + x[x.len() - 1]);
-        let per: Vec<f64> = (0..x.len())
+        let per: Vec<(f64, f64)> = (0..x.len())
             .map(|i| {
                 let (bb, dd, s) = (breadths[i], drafts[i], areas[i]);
                 if (x[i] - xm).abs() > 0.5 * bk.length_m || !(bb > 0.0 && dd > 0.0 && s > 0.0) {
-                    return 0.0;
+                    return (0.0, 0.0);
                 }
                 let sigma = (s / (bb * dd)).min(0.999);
                 let h0 = bb / (2.0 * dd);
@@ -282,16 +386,38 @@ pub fn components(
                 let r = dd * ((h0 - c * rb / dd).powi(2) + (1.0 - og / dd - c * rb / dd).powi(2)).sqrt();
                 let f = 1.0 + 0.3 * (-160.0 * (1.0 - sigma)).exp();
                 let c_d = 22.5 * bk.breadth_m / (pi * r * phi * f) + 2.4;
-                8.0 / (3.0 * pi) * rho_kg_m3 * r.powi(3) * bk.breadth_m * w * phi * f * f * c_d
+                let normal = 8.0 / (3.0 * pi) * rho_kg_m3 * r.powi(3) * bk.breadth_m * w * phi * f * f * c_d;
+                // hull pressure
+                let s0 = 0.3 * pi * f * r * phi + 1.95 * bk.breadth_m;
+                let (a, b) = bilge_keel_pressure_integrals(h0, rb / dd, og / dd, s0 / dd);
+                let cp_minus = -22.5 * bk.breadth_m / (pi * r * phi * f) - 1.2;
+                let cp_plus = 1.2;
+                let pressure = 4.0 / (3.0 * pi)
+                    * rho_kg_m3
+                    * r
+                    * r
+                    * dd
+                    * dd
+                    * w
+                    * phi
+                    * f
+                    * f
+                    * (-a * cp_minus + b * cp_plus);
+                (normal, pressure)
             })
             .collect();
-        bilge_keel_normal = trapezoid(&x, &per);
+        let normal: Vec<f64> = per.iter().map(|v| v.0).collect();
+        let pressure: Vec<f64> = per.iter().map(|v| v.1).collect();
+        bilge_keel_normal = trapezoid(&x, &normal);
+        bilge_keel_hull_pressure = trapezoid(&x, &pressure);
     }
     Ok(IkedaComponents {
         friction,
         eddy,
         lift: lift.max(0.0),
         bilge_keel_normal,
+        bilge_keel_hull_pressure,
+        demihull_heave_drag: 0.0,
         stations_without_lewis_form: missing,
     })
 }
@@ -312,5 +438,77 @@ mod tests {
         assert!(circle < 0.005, "{circle}");
         assert!(boxy > 0.1, "{boxy}");
         assert!(circle < 0.02 * boxy);
+    }
+
+    /// Ikeda's closed forms A, B of the bilge-keel hull-pressure model
+    /// against direct quadrature of that model (module docs) over a section
+    /// with a flat bottom, a bilge arc of radius R and a flat side (girth
+    /// from the keel centre line / the water line; lever about the roll axis
+    /// at OG below the water line): B (front, C_p⁺ linear in girth up to the
+    /// keel at the middle of the arc) within 0.5 % (Ikeda's m₅, m₆ are a fit
+    /// of the arc part; measured ≤ 0.1 %), A (back, constant over S₀ on both
+    /// sides of the keel) within 0.1 % (the rounded √2 − 1 = 0.414 and √2 =
+    /// 1.414), for S₀ beyond and within the half arc πR/4, and R = 0.
+    #[test]
+    fn bilge_keel_pressure_integrals_match_quadrature() {
+        let pi = std::f64::consts::PI;
+        let simpson = |f: &dyn Fn(f64) -> f64, a: f64, b: f64| {
+            let n = 2000;
+            let h = (b - a) / n as f64;
+            (0..=n)
+                .map(|i| {
+                    let w = if i == 0 || i == n {
+                        1.0
+                    } else if i % 2 == 1 {
+                        4.0
+                    } else {
+                        2.0
+                    };
+                    w * f(a + h * i as f64)
+                })
+                .sum::<f64>()
+                * h
+                / 3.0
+        };
+        for &(h0, m1, m2, s0) in &[
+            (1.3, 0.2, 0.0, 0.5),
+            (1.3, 0.2, 0.2, 0.05),
+            (2.0, 0.4, -0.2, 0.8),
+            (1.0, 0.5, 0.1, 0.3),
+            (1.5, 0.0, 0.1, 0.4),
+        ] {
+            let (m3, m4) = (1.0 - m1 - m2, h0 - m1);
+            // levers (per d) of the inward normal pressure: bottom flat y, side flat
+            // depth − OG, arc angle α from the bottom tangent point
+            let arc_bottom = |a: f64| m4 * a.cos() - m3 * a.sin();
+            let arc_side = |a: f64| m3 * a.sin() - m4 * a.cos();
+            let (sb, ss) = (h0 - 0.215 * m1, 1.0 - 0.215 * m1); // girth to the keel
+            let b_exact = simpson(&|y| y / sb * y, 0.0, m4)
+                + simpson(&|a| (m4 + m1 * a) / sb * arc_bottom(a) * m1, 0.0, 0.25 * pi)
+                + simpson(
+                    &|a| ((1.0 - m1) + m1 * (0.5 * pi - a)) / ss * arc_side(a) * m1,
+                    0.25 * pi,
+                    0.5 * pi,
+                )
+                + simpson(&|z| z / ss * (z - m2), 0.0, 1.0 - m1);
+            let arc_half = 0.25 * pi * m1;
+            let a_exact = if s0 > arc_half {
+                let rest = s0 - arc_half;
+                simpson(&|a| arc_bottom(a) * m1, 0.0, 0.25 * pi)
+                    + simpson(&|a| arc_side(a) * m1, 0.25 * pi, 0.5 * pi)
+                    + simpson(&|s| m4 - s, 0.0, rest)
+                    + simpson(&|s| m3 - s, 0.0, rest)
+            } else {
+                let da = s0 / m1;
+                simpson(&|a| arc_bottom(a) * m1, 0.25 * pi - da, 0.25 * pi)
+                    + simpson(&|a| arc_side(a) * m1, 0.25 * pi, 0.25 * pi + da)
+            };
+            let (a, b) = bilge_keel_pressure_integrals(h0, m1, m2, s0);
+            println!(
+                "H0 {h0} R/d {m1} OG/d {m2} S0/d {s0}: A {a:.5} (quadrature {a_exact:.5}), B {b:.5} ({b_exact:.5})"
+            );
+            assert!((a / a_exact - 1.0).abs() < 1e-3, "A {a} vs {a_exact}");
+            assert!((b / b_exact - 1.0).abs() < 5e-3, "B {b} vs {b_exact}");
+        }
     }
 }

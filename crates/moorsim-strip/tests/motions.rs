@@ -119,6 +119,7 @@ fn ikeda_roll_damping_components_and_speed_dependence() {
         roll_amplitude_rad: 10f64.to_radians(),
         kinematic_viscosity_m2_s: 1.19e-6,
         bilge_keels: None,
+        demihull_heave_drag_coefficient: None,
     });
     let m = StripModel::new(hull.clone(), settings(), mass, ikeda).expect("model");
     let u = 0.2 * (9.81f64 * 100.0).sqrt();
@@ -166,6 +167,7 @@ fn ikeda_roll_damping_components_and_speed_dependence() {
                     breadth_m: b_bk,
                     length_m: 50.0,
                 }),
+                demihull_heave_drag_coefficient: None,
             }),
         )
         .expect("model");
@@ -180,7 +182,7 @@ fn ikeda_roll_damping_components_and_speed_dependence() {
     println!("bilge keels 0.05 m: B_N(10°) {b10:.3e} B_N(5°) {b5:.3e}; 1 m: {b10_big:.3e} {b5_big:.3e}");
     assert!(b10 > 1.5 * b5 && b10 < 2.0 * b5);
     assert!(b10_big > b5_big && b10_big < 1.15 * b5_big);
-    // catamarans: a clear error
+    // catamarans without the demihull heave drag coefficient: a clear error
     let cat = Hull::wigley(
         100.0,
         10.0,
@@ -194,11 +196,170 @@ fn ikeda_roll_damping_components_and_speed_dependence() {
     )
     .expect("catamaran");
     let mc = StripModel::new(cat, settings(), mass, ikeda).expect("model");
-    let err = mc
-        .solve(0.0, &[0.5], &[90.0])
-        .expect_err("monohull only")
-        .to_string();
-    assert!(err.contains("monohull"), "{err}");
+    let err = mc.solve(0.0, &[0.5], &[90.0]).expect_err("needs C_D").to_string();
+    assert!(err.contains("drag coefficient"), "{err}");
+}
+
+/// Bilge keels, hull-pressure component B_BKH (Ikeda et al. 1976, Himeno
+/// 1981 §3.5) on a full Wigley-type hull: formula behaviour only (no
+/// published component values for a hull we can model were available; the
+/// pressure model's girth integrals are checked by quadrature in the unit
+/// test `bilge_keel_pressure_integrals_match_quadrature`): B_H > 0, it grows
+/// with the keel length, it is part of the total, and its ratio to the
+/// normal-force part is printed (0.2–0.4 here).
+#[test]
+fn ikeda_bilge_keel_hull_pressure() {
+    use moorsim_strip::ikeda::{BilgeKeels, IkedaRoll};
+    let hull = Hull::wigley(100.0, 16.0, 6.0, 0.2, 1.0, 41, Layout::Monohull).expect("wigley");
+    let mass = MassProperties {
+        vcg_m: -1.0,
+        roll_gyradius_m: 6.0,
+        pitch_gyradius_m: None,
+        yaw_gyradius_m: None,
+    };
+    let comps = |phi_deg: f64, b_bk: f64, l_bk: f64| {
+        StripModel::new(
+            hull.clone(),
+            settings(),
+            mass,
+            RollDamping::Ikeda(IkedaRoll {
+                roll_amplitude_rad: phi_deg.to_radians(),
+                kinematic_viscosity_m2_s: 1.19e-6,
+                bilge_keels: Some(BilgeKeels {
+                    breadth_m: b_bk,
+                    length_m: l_bk,
+                }),
+                demihull_heave_drag_coefficient: None,
+            }),
+        )
+        .expect("model")
+        .roll_viscous_at(0.0)
+        .expect("ikeda")
+        .2
+        .expect("components")
+    };
+    for (phi, b_bk) in [(10.0, 0.4), (5.0, 0.4), (10.0, 1.0)] {
+        let c = comps(phi, b_bk, 40.0);
+        let half = comps(phi, b_bk, 20.0);
+        println!(
+            "bilge keels b = {b_bk} m, φa = {phi}°: B_N {:.3e} B_H {:.3e} (ratio {:.2}); 20 m keels B_H {:.3e}; eddy {:.3e}",
+            c.bilge_keel_normal,
+            c.bilge_keel_hull_pressure,
+            c.bilge_keel_hull_pressure / c.bilge_keel_normal,
+            half.bilge_keel_hull_pressure,
+            c.eddy
+        );
+        assert!(c.bilge_keel_hull_pressure > 0.0);
+        assert!(half.bilge_keel_hull_pressure < c.bilge_keel_hull_pressure);
+        assert!(
+            (c.total() - c.friction - c.eddy - c.lift - c.bilge_keel_normal - c.bilge_keel_hull_pressure)
+                .abs()
+                < 1e-9 * c.total()
+        );
+    }
+}
+
+/// Catamaran Ikeda roll damping: each demihull's own components (the
+/// monohull formulas on the demihull about its own centre line, doubled) plus
+/// the cross-flow drag of the demihulls' vertical motion ±pφ̇. That term is
+/// checked against an independent linearisation: moorsim-morison's
+/// energy-equivalent linearisation (a numerical cycle average of |v|v over
+/// 32 phases) of the quadratic drag ½ρC_D B(x) dx |w|w of each strip moving
+/// vertically with amplitude w = pωφ_a, times the arm p², summed over the
+/// strips of both hulls (bound 1e-4: its 32-phase trapezoidal average of
+/// |sin|³, whose third derivative jumps at the zeros, is O(N⁻⁴) accurate,
+/// measured 1.9e-5), and for the box demihull also against the
+/// closed form 2·(8/3π)(ρ/2)C_D B L p³ ω φ_a (1e-12).
+#[test]
+fn catamaran_ikeda_roll_damping() {
+    use moorsim_morison::linearise::{Linearisation, Oscillation, linearise};
+    use moorsim_strip::ikeda::{IkedaRoll, components};
+    let p = 6.0;
+    let (l, b, t) = (40.0, 4.0, 2.0);
+    let mut rows = Vec::new();
+    for i in 0..9 {
+        let x = -0.5 * l + l * i as f64 / 8.0;
+        for (z, hb) in [(0.0, 0.5 * b), (t, 0.5 * b), (2.5, 0.5 * b)] {
+            rows.push([x, z, hb]);
+        }
+    }
+    let cat = Hull::from_offset_rows(
+        "box catamaran",
+        &rows,
+        t,
+        Layout::Catamaran { half_separation_m: p },
+        "box",
+    )
+    .expect("hull");
+    let demi = Hull {
+        layout: Layout::Monohull,
+        ..cat.clone()
+    };
+    let (rho, w, phi, c_d) = (1025.0, 0.9, 8f64.to_radians(), 2.5);
+    let input = IkedaRoll {
+        roll_amplitude_rad: phi,
+        kinematic_viscosity_m2_s: 1.19e-6,
+        bilge_keels: None,
+        demihull_heave_drag_coefficient: Some(c_d),
+    };
+    let zg = 0.5;
+    let c = components(&cat, &input, rho, zg, w, 1.0).expect("catamaran Ikeda");
+    let own = components(&demi, &input, rho, zg, w, 1.0).expect("demihull");
+    assert_eq!(c.friction, 2.0 * own.friction);
+    assert_eq!(c.eddy, 2.0 * own.eddy);
+    assert_eq!(c.lift, 2.0 * own.lift);
+    // the heave cross-flow term against moorsim-morison per strip
+    let x = cat.x();
+    let per: Vec<f64> = x
+        .iter()
+        .map(|_| {
+            let k = [0.5 * rho * c_d * b, 0.0, 0.0];
+            let u = [
+                num_complex::Complex64::new(p * w * phi, 0.0),
+                num_complex::Complex64::new(0.0, 0.0),
+                num_complex::Complex64::new(0.0, 0.0),
+            ];
+            let lin = linearise(
+                Linearisation::EnergyEquivalent,
+                1,
+                &k,
+                false,
+                &[0.0; 3],
+                Oscillation::Harmonic(&u),
+            );
+            2.0 * p * p * lin.damping_n_s_m[0][0]
+        })
+        .collect();
+    let morison = moorsim_core::quadrature::trapezoid(&x, &per);
+    let closed = 2.0 * 8.0 / (3.0 * std::f64::consts::PI) * 0.5 * rho * c_d * b * l * p.powi(3) * w * phi;
+    println!(
+        "box catamaran Ikeda: heave cross-flow {:.6e}, moorsim-morison {:.6e}, closed form {:.6e}; own friction {:.3e} eddy {:.3e} lift {:.3e} (both hulls)",
+        c.demihull_heave_drag, morison, closed, c.friction, c.eddy, c.lift
+    );
+    assert!((c.demihull_heave_drag / morison - 1.0).abs() < 1e-4);
+    assert!((c.demihull_heave_drag / closed - 1.0).abs() < 1e-12);
+    // dominant term for a catamaran
+    assert!(c.demihull_heave_drag > c.eddy + c.friction);
+    // and the strip model uses it: a finite beam-sea roll response
+    let mass = MassProperties {
+        vcg_m: zg,
+        roll_gyradius_m: 6.0,
+        pitch_gyradius_m: None,
+        yaw_gyradius_m: None,
+    };
+    let m = StripModel::new(cat, settings(), mass, RollDamping::Ikeda(input)).expect("model");
+    let (wn, bv, comps) = m.roll_viscous_at(0.0).expect("ikeda");
+    let comps = comps.expect("components");
+    let c44 = m.stiffness[3][3];
+    let (a, _) = m.radiation_matrices(wn, 0.0);
+    let zeta = bv / (2.0 * (c44 * (m.mass_matrix[3][3] + a[3][3])).sqrt());
+    println!(
+        "box catamaran: ω_φ = {wn:.3} rad/s, heave drag {:.3e}, ζ = {zeta:.4}",
+        comps.demihull_heave_drag
+    );
+    assert!(zeta > 0.0 && zeta < 0.5, "{zeta}");
+    let r = m.solve(0.0, &[wn], &[90.0]).expect("solve");
+    assert!(r.db.rao.as_ref().expect("rao").values[0][0][3].norm().is_finite());
 }
 
 /// Zero-speed strip theory against the 3-D panel method (moorsim-bem, 80×16

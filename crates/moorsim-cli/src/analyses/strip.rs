@@ -135,10 +135,22 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
                     "give both `bilge_keel_breadth_m` and `bilge_keel_length_m` (or neither)"
                 )),
             };
+            let demihull_heave_drag_coefficient = match spec.demihull_heave_drag_coefficient {
+                Some(c) => Some(positive(case, lc, &format!("{key}.demihull_heave_drag_coefficient"), c)?),
+                None => None,
+            };
+            if demihull_heave_drag_coefficient.is_none() && matches!(hull.layout, Layout::Catamaran { .. }) {
+                anyhow::bail!(case.key_error(
+                    lc,
+                    &format!("{key}.demihull_heave_drag_coefficient"),
+                    "is required for Ikeda's roll damping of a catamaran (cross-flow drag coefficient of a demihull section in heave)"
+                ));
+            }
             RollDamping::Ikeda(IkedaRoll {
                 roll_amplitude_rad: amp.to_radians(),
                 kinematic_viscosity_m2_s: nu,
                 bilge_keels,
+                demihull_heave_drag_coefficient,
             })
         }
         _ => anyhow::bail!(case.key_error(
@@ -490,6 +502,8 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
                 "eddy_n_m_s_rad": c.eddy,
                 "lift_n_m_s_rad": c.lift,
                 "bilge_keel_normal_n_m_s_rad": c.bilge_keel_normal,
+                "bilge_keel_hull_pressure_n_m_s_rad": c.bilge_keel_hull_pressure,
+                "demihull_heave_drag_n_m_s_rad": c.demihull_heave_drag,
                 "total_n_m_s_rad": c.total(),
                 "stations_without_lewis_form": c.stations_without_lewis_form,
             })))

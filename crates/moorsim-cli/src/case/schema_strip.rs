@@ -62,9 +62,12 @@ pub struct StripSpec {
     pub ikeda_roll_amplitude_deg: Option<f64>,
     /// Kinematic viscosity for Ikeda's friction component, m²/s (default 1.19e-6, sea water 15 °C).
     pub kinematic_viscosity_m2_s: Option<f64>,
-    /// A pair of bilge keels for Ikeda's method (normal-force component): breadth and length, m.
+    /// A pair of bilge keels (per demihull) for Ikeda's method (normal-force and hull-pressure components): breadth and length, m.
     pub bilge_keel_breadth_m: Option<f64>,
     pub bilge_keel_length_m: Option<f64>,
+    /// Catamarans with Ikeda's roll damping: the cross-flow drag coefficient
+    /// of a demihull section heaving with the roll velocity ±pφ̇ (required there).
+    pub demihull_heave_drag_coefficient: Option<f64>,
     /// Remove the Frank method's irregular frequencies with an interior
     /// water line lid (default false: they are only flagged).
     pub irregular_frequency_removal: Option<bool>,

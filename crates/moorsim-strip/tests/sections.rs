@@ -106,16 +106,31 @@ fn twin(a: f64, two_p_over_a: f64, n: usize) -> SectionContour {
 /// "Ka ≈ 1.6"); the zero-mode waveless frequency for 2p/a = 3 is at Ka ≈ 0.8
 /// (read from Tasai's Fig. 2, so ±0.1); sway has its first characteristic
 /// frequency at 2K(p − a) = π, Ka = 0.785 for 2p/a = 6.
+///
+/// The heave scan uses the irregular-frequency lid: the plain Frank method
+/// has a second, very narrow damping dip at Ka ≈ 1.81 (b/b_max = 0.0002 with
+/// 24 panels per demihull; a33 jumping by 13 % within ΔKa = 0.005 with 32) that is not a
+/// waveless frequency but the first irregular frequency of the demihull's
+/// interior (the bounding-box estimate K = k coth kT, k = π/2a, gives Ka ≥
+/// 1.71): with the lid it is gone (b/b_max = 0.024 there) and the only
+/// damping zero is the waveless frequency next to the resonance. Asserted:
+/// the lid-scan zero lies within ±0.03 of 1.645 (the resonance in the fine
+/// 32-panel scan) and the plain method's dip near 1.81 is at least 10 times
+/// deeper than the lid value at the same Ka.
 #[test]
 fn twin_cylinder_resonances_and_waveless_frequencies() {
     let a = 1.0;
-    let scan = |two_p: f64, lo: f64, hi: f64, mode: usize| {
-        let c = twin(a, two_p, 16);
-        let n = 41;
+    let scan = |two_p: f64, lo: f64, hi: f64, mode: usize, n_panels: usize, n: usize, lid: bool| {
+        let c = twin(a, two_p, n_panels);
         (0..n)
             .map(|i| {
                 let ka = lo + (hi - lo) * i as f64 / (n - 1) as f64;
-                let s = frank::solve(&c, (ka * G / a).sqrt(), RHO, G);
+                let w = (ka * G / a).sqrt();
+                let s = if lid {
+                    frank::solve_with_lid(&c, w, RHO, G)
+                } else {
+                    frank::solve(&c, w, RHO, G)
+                };
                 (ka, s.added_mass[mode][mode], s.damping[mode][mode])
             })
             .collect::<Vec<_>>()
@@ -126,20 +141,34 @@ fn twin_cylinder_resonances_and_waveless_frequencies() {
             .map(|x| x.0)
             .unwrap_or(f64::NAN)
     };
-    // heave, 2p/a = 6
-    let h6 = scan(6.0, 1.2, 1.9, 1);
+    // heave, 2p/a = 6, with the irregular-frequency lid
+    let h6 = scan(6.0, 1.2, 1.9, 1, 24, 141, true);
     let ka_peak = argmax(&h6, &|x| x.1);
     let ka_waveless = argmax(&h6, &|x| -x.2);
     let b_min = h6.iter().map(|x| x.2).fold(f64::INFINITY, f64::min);
     let b_max = h6.iter().map(|x| x.2).fold(0.0, f64::max);
     println!(
-        "twin 2p/a=6 heave: added-mass peak Ka={ka_peak:.3}, waveless Ka={ka_waveless:.3} (characteristic 1.571), b_min/b_max={:.5}",
+        "twin 2p/a=6 heave (lid): added-mass peak Ka={ka_peak:.3}, waveless Ka={ka_waveless:.3} (characteristic 1.571), b_min/b_max={:.5}",
         b_min / b_max
     );
-    let h3 = scan(3.0, 0.4, 1.2, 1);
+    // the plain method's dip near Ka = 1.81: an irregular frequency
+    let plain = scan(6.0, 1.75, 1.9, 1, 24, 61, false);
+    let (ka_irr, _, b_irr) = plain
+        .iter()
+        .copied()
+        .min_by(|x, y| x.2.total_cmp(&y.2))
+        .expect("scan");
+    let c = twin(a, 6.0, 24);
+    let b_lid_there = frank::solve_with_lid(&c, (ka_irr * G / a).sqrt(), RHO, G).damping[1][1];
+    println!(
+        "twin 2p/a=6 heave plain Frank: damping dip at Ka={ka_irr:.4} b/b_max={:.4}; with the lid b/b_max={:.4} (irregular frequency)",
+        b_irr / b_max,
+        b_lid_there / b_max
+    );
+    let h3 = scan(3.0, 0.4, 1.2, 1, 16, 41, false);
     let ka0 = argmax(&h3, &|x| -x.2);
     println!("twin 2p/a=3 heave: zero-mode waveless Ka={ka0:.3} (Tasai Fig. 2: ≈ 0.8)");
-    let s6 = scan(6.0, 0.5, 1.1, 0);
+    let s6 = scan(6.0, 0.5, 1.1, 0, 16, 41, false);
     let ka_s = argmax(&s6, &|x| -x.2);
     let ka_sp = argmax(&s6, &|x| x.1);
     println!(
@@ -147,12 +176,14 @@ fn twin_cylinder_resonances_and_waveless_frequencies() {
     );
     // "Ka ≈ 1.6 for 2p/a = 6" (Tasai 1974, Fig. 2 text)
     assert!((ka_peak - 1.6).abs() < 0.1);
-    // the waveless frequency lies just above the characteristic frequency
+    // the waveless frequency lies just above the characteristic frequency, at the resonance
     assert!(ka_waveless > 1.571 && ka_waveless < 1.571 + 0.3);
+    assert!((ka_waveless - 1.645).abs() < 0.03, "{ka_waveless}");
     assert!(
         b_min / b_max < 0.02,
         "the damping must (nearly) vanish at the waveless frequency"
     );
+    assert!(b_lid_there > 10.0 * b_irr, "{b_lid_there} vs {b_irr}");
     assert!((ka0 - 0.8).abs() < 0.15);
     assert!((ka_s - 0.785).abs() < 0.1);
 }

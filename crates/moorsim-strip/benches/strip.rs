@@ -93,3 +93,31 @@ fn monohull_full_rao_set_2_threads_with_lid() -> usize {
     };
     solve_two_speeds(&model_with(s, Layout::Monohull))
 }
+
+/// Catamaran cross-deck loads alone (20 ω × 5 headings, 21 stations with 11
+/// distinct contours, 24 panels per demihull, 2 threads; the model and the
+/// RAOs are built outside the timed part), at zero speed (all headings of a
+/// wave frequency share one section solution) and at Fn = 0.1 (one solution
+/// per encounter frequency, i.e. per heading).
+fn cross_deck(bencher: divan::Bencher, u: f64) {
+    let m = model(
+        2,
+        Layout::Catamaran {
+            half_separation_m: 15.0,
+        },
+    );
+    let omega: Vec<f64> = (0..20).map(|i| 0.3 + 1.2 * i as f64 / 19.0).collect();
+    let headings = [0.0, 45.0, 90.0, 135.0, 180.0];
+    let r = m.solve(u, &omega, &headings).expect("solve");
+    bencher.bench(|| m.cross_deck_loads(&r).expect("loads").omega_rad_s.len());
+}
+
+#[divan::bench(sample_count = 3)]
+fn catamaran_cross_deck_zero_speed(bencher: divan::Bencher) {
+    cross_deck(bencher, 0.0)
+}
+
+#[divan::bench(sample_count = 3)]
+fn catamaran_cross_deck_fn_0_1(bencher: divan::Bencher) {
+    cross_deck(bencher, 0.1 * (9.81f64 * 100.0).sqrt())
+}

@@ -875,6 +875,22 @@ impl StripModel {
                     .map(|c| c.resampled(2 * self.settings.panels_per_half))
             })
             .collect();
+        // stations with identical contours share one solution: `distinct` lists
+        // the first station of each contour, `slot[st]` its index there
+        let mut distinct: Vec<usize> = Vec::new();
+        let slot: Vec<Option<usize>> = (0..n)
+            .map(|st| {
+                contours[st].as_ref()?;
+                match distinct.iter().position(|&d| contours[d] == contours[st]) {
+                    Some(k) => Some(k),
+                    None => {
+                        distinct.push(st);
+                        Some(distinct.len() - 1)
+                    }
+                }
+            })
+            .collect();
+        let threads = self.settings.threads.max(1);
         let sin_betas: Vec<f64> = db.headings_deg.iter().map(|h| h.to_radians().sin()).collect();
         let z = Complex64::new(0.0, 0.0);
         let table = || {
@@ -921,13 +937,38 @@ impl StripModel {
                     ));
                 }
                 let sbs: Vec<f64> = heads.iter().map(|&h| sin_betas[h]).collect();
-                let sols: Vec<Option<(SectionSolution, Vec<frank::DirectExciting>)>> = contours
-                    .iter()
-                    .map(|c| {
-                        c.as_ref()
-                            .map(|c| frank::solve_with_diffraction_at_speed(c, we, w, rho, g, lid, &sbs))
-                    })
-                    .collect();
+                // distinct contours solved once, in parallel
+                let solved: Vec<(SectionSolution, Vec<frank::DirectExciting>)> = std::thread::scope(|sc| {
+                    let chunk = distinct.len().div_ceil(threads).max(1);
+                    let handles: Vec<_> = distinct
+                        .chunks(chunk)
+                        .map(|part| {
+                            let sbs = &sbs;
+                            let contours = &contours;
+                            sc.spawn(move || {
+                                part.iter()
+                                    .filter_map(|&st| {
+                                        contours[st].as_ref().map(|c| {
+                                            frank::solve_with_diffraction_at_speed(c, we, w, rho, g, lid, sbs)
+                                        })
+                                    })
+                                    .collect::<Vec<_>>()
+                            })
+                        })
+                        .collect();
+                    handles
+                        .into_iter()
+                        .flat_map(|h| h.join().unwrap_or_default())
+                        .collect()
+                });
+                if solved.len() != distinct.len() {
+                    return Err(Error::invalid(
+                        "strip",
+                        "a section solution of the cross-deck loads failed",
+                    ));
+                }
+                let sols: Vec<Option<&(SectionSolution, Vec<frank::DirectExciting>)>> =
+                    slot.iter().map(|o| o.map(|k| &solved[k])).collect();
                 let iwe = i * we;
                 let sec: Vec<SectionCoefficients> = sols
                     .iter()

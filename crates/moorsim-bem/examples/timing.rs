@@ -1,6 +1,7 @@
 //! Development timing aid: `timing N [out.gdf]` (hemisphere, N panels around).
 //! MODE=assemble|frequency (default frequency), REPEAT=k, NPHI (polar panels,
-//! default N/4), ITER_MIN (SolverSettings::iterative_min_unknowns), DRIFT=1.
+//! default N/4), ITER_MIN (SolverSettings::iterative_min_unknowns), DRIFT=1,
+//! FORMULATION=potential.
 //! With `out.gdf` the mesh is written for the Capytaine comparison
 //! (tests/data/README.md).
 use moorsim_bem::BemBody;
@@ -15,6 +16,14 @@ fn env_f64(name: &str, default: f64) -> f64 {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(default)
+}
+
+/// FORMULATION=potential selects the potential formulation.
+fn formulation() -> moorsim_bem::solver::Formulation {
+    match std::env::var("FORMULATION").as_deref() {
+        Ok("potential") => moorsim_bem::solver::Formulation::Potential,
+        _ => moorsim_bem::solver::Formulation::Source,
+    }
 }
 
 fn main() {
@@ -71,6 +80,7 @@ fn main() {
                 .unwrap_or(512),
             exact_ratio: env_f64("EXACT", 4.0),
             near_field_ratio: env_f64("NEAR", 8.0),
+            formulation: formulation(),
             ..SolverSettings::default()
         },
     };
@@ -84,6 +94,7 @@ fn main() {
         if mode == "assemble" {
             let s = SolverSettings {
                 velocities: false,
+                formulation: formulation(),
                 ..SolverSettings::default()
             };
             let _ = assemble(&b, fs, &s);

@@ -107,6 +107,9 @@ pub struct SolverSettings {
     pub panel_averaged_potential: bool,
     /// The boundary integral equation solved ([`Formulation`]).
     pub formulation: Formulation,
+    /// Without symmetry planes, evaluate the pairs that use the one-point rule
+    /// both ways once (G(x_i; c_j) = G(x_j; c_i)); off only to check it.
+    pub reciprocity: bool,
 }
 
 /// The boundary integral equation.
@@ -132,6 +135,7 @@ impl Default for SolverSettings {
             wave_quadrature_points: 4,
             panel_averaged_potential: true,
             formulation: Formulation::Source,
+            reciprocity: true,
         }
     }
 }
@@ -172,7 +176,6 @@ fn kernel(
     gauss: &[([f64; 3], f64); 4],
     fs: FreeSurface,
     settings: &SolverSettings,
-    precomputed_wave: Option<&deep::WavePart>,
 ) -> KernelValue {
     let c = p.centroid;
     let near = settings.near_field_ratio * p.radius;
@@ -222,10 +225,7 @@ fn kernel(
             let dq = sub(x, q);
             let rh = (dq[0] * dq[0] + dq[1] * dq[1]).sqrt();
             let v = x[2] + q[2];
-            let w = match precomputed_wave {
-                Some(w) => *w,
-                None => deep::wave_part(wave_number_rad_m, rh, v),
-            };
+            let w = deep::wave_part(wave_number_rad_m, rh, v);
             let s = f * weight;
             phi += w.g * s;
             if rh > 0.0 {
@@ -399,80 +399,157 @@ fn gauss_points_2x2(p: &crate::rankine::FlatPanel) -> [([f64; 3], f64); 4] {
     out
 }
 
+/// Column-major write access to a faer matrix shared by the assembly tasks,
+/// which write disjoint elements (see the SAFETY note in [`assemble`]).
+#[derive(Clone, Copy)]
+struct SharedColumns {
+    ptr: *mut C,
+    col_stride: isize,
+    nrows: usize,
+    ncols: usize,
+}
+
+// SAFETY: the pointer is only used by `set`, whose callers guarantee that no two
+// threads touch the same element; the matrix outlives every use (dropped after).
+unsafe impl Send for SharedColumns {}
+unsafe impl Sync for SharedColumns {}
+
+impl SharedColumns {
+    fn new(m: &mut Mat<C>) -> Self {
+        SharedColumns {
+            col_stride: m.col_stride(),
+            nrows: m.nrows(),
+            ncols: m.ncols(),
+            ptr: m.as_ptr_mut(),
+        }
+    }
+
+    /// Write element (i, j).
+    /// SAFETY: no other thread reads or writes element (i, j) concurrently.
+    #[inline]
+    unsafe fn set(&self, i: usize, j: usize, v: C) {
+        assert!(i < self.nrows && j < self.ncols, "element out of range");
+        // SAFETY: in range (checked), row stride 1 for an owned faer Mat
+        unsafe { *self.ptr.offset(i as isize + j as isize * self.col_stride) = v };
+    }
+}
+
+/// Whether panels `i` and `j` interact by the one-point (centroid) rule in both
+/// directions: the direct, free-surface image and bed image distances all at
+/// least `near_field_ratio` times the larger panel radius (then
+/// G(x_i; c_j) = G(x_j; c_i) and one evaluation gives both entries).
+fn one_point_both_ways(
+    pi: &crate::rankine::FlatPanel,
+    pj: &crate::rankine::FlatPanel,
+    fs: FreeSurface,
+    settings: &SolverSettings,
+) -> bool {
+    let near = settings.near_field_ratio * pi.radius.max(pj.radius);
+    let d = sub(pi.centroid, pj.centroid);
+    let h2 = d[0] * d[0] + d[1] * d[1];
+    let v = pi.centroid[2] + pj.centroid[2];
+    let near2 = near * near;
+    if h2 + d[2] * d[2] < near2 || h2 + v * v < near2 {
+        return false;
+    }
+    match fs.depth_m() {
+        Some(h) => {
+            let vb = v + 2.0 * h;
+            h2 + vb * vb >= near2
+        }
+        None => true,
+    }
+}
+
+/// The matrix entries of one (collocation i, source j) pair: system
+/// (normal-derivative or normal-dipole), potential, and the field gradient.
+#[inline]
+fn entries(
+    kv: &KernelValue,
+    rankine: f64,
+    n_field: [f64; 3],
+    n_source: [f64; 3],
+    potential_formulation: bool,
+) -> (C, C, [C; 3]) {
+    let g = kv.grad_field;
+    let sys = if potential_formulation {
+        let gs = kv.grad_source;
+        gs[0] * n_source[0] + gs[1] * n_source[1] + gs[2] * n_source[2]
+    } else {
+        g[0] * n_field[0] + g[1] * n_field[1] + g[2] * n_field[2]
+    };
+    (sys, kv.wave + rankine, g)
+}
+
 /// Assemble the influence matrices of `body` for the free-surface condition `fs`.
+///
+/// One parallel task per stored source element e fills column e of every
+/// matrix, in place (disjoint elements per task). Without symmetry planes, pairs that use the one-point rule both
+/// ways ([`one_point_both_ways`]) are evaluated once (reciprocity): task e
+/// evaluates G(x_i; c_e) for i < e and also writes the transposed entry
+/// (row e, column i) from the source-point gradient, G(x_e; c_i) = G(x_i; c_e),
+/// ∇_x G(x_e; c_i) = ∇_ξ G(x_i; ξ)|c_e, scaled by the area ratio A_i/A_e.
 pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> Influence {
     let ne = body.n_elements();
     let np = body.n_parities();
     let nimg = body.images.len();
     let potential_formulation = settings.formulation == Formulation::Potential;
     let want_grad = settings.velocities && !potential_formulation;
+    let reciprocity = nimg == 1 && settings.reciprocity;
     let gauss: Vec<[([f64; 3], f64); 4]> = body.elements.iter().map(|e| gauss_points_2x2(&e.flat)).collect();
-    // One parallel task per stored source element e: column e of every matrix,
-    // laid out in `data` as [e][parity p][matrix k][collocation row i] with the
-    // matrices k = normal, potential (, ∂/∂x, ∂/∂y, ∂/∂z).
-    // Reciprocity (no symmetry planes): with the one-point rule in both
-    // directions, G_w(x_i; c_j) = G_w(x_j; c_i) depends only on the horizontal
-    // distance and z_i + z_j, so it is evaluated once per unordered pair
-    // (row i holds the pairs j > i; NaN marks pairs that need the 2×2 rule).
-    let far_wave: Option<Vec<Vec<deep::WavePart>>> = match fs {
-        FreeSurface::Deep {
-            wave_number_rad_m, ..
-        } if nimg == 1 => Some(
-            (0..ne)
-                .into_par_iter()
-                .map(|i| {
-                    crate::iterative::clear_upper_simd_state();
-                    let a = &body.elements[i].flat;
-                    (i + 1..ne)
-                        .map(|j| {
-                            let b = &body.elements[j].flat;
-                            let d = sub(a.centroid, b.centroid);
-                            let rh = (d[0] * d[0] + d[1] * d[1]).sqrt();
-                            let v = a.centroid[2] + b.centroid[2];
-                            let ri = (rh * rh + v * v).sqrt();
-                            let one_point = settings.wave_quadrature_points <= 1
-                                || ri >= settings.near_field_ratio * a.radius.max(b.radius);
-                            if one_point {
-                                deep::wave_part(wave_number_rad_m, rh, v)
-                            } else {
-                                let nan = C::new(f64::NAN, 0.0);
-                                deep::WavePart {
-                                    g: nan,
-                                    dg_dr: nan,
-                                    dg_dv: nan,
-                                }
-                            }
-                        })
-                        .collect()
-                })
-                .collect(),
-        ),
-        _ => None,
-    };
     let nmat = if want_grad { 5 } else { 2 };
-    let stride = np * nmat * ne;
-    let mut data = vec![ZERO; ne * stride];
-    data.par_chunks_mut(stride).enumerate().for_each(|(e, col)| {
+    // matrices [parity][system, potential (, ∂/∂x, ∂/∂y, ∂/∂z)], written in place
+    let mut mats: Vec<Mat<C>> = (0..np * nmat).map(|_| Mat::<C>::zeros(ne, ne)).collect();
+    let out: Vec<SharedColumns> = mats.iter_mut().map(SharedColumns::new).collect();
+    (0..ne).into_par_iter().for_each(|e| {
         crate::iterative::clear_upper_simd_state();
+        // SAFETY (all writes below): task e writes column e, except the rows i > e of
+        // the reciprocal pairs, which task i writes as its transposed entries (row i,
+        // column e); no element is written twice and none is read during assembly.
         for i in 0..ne {
             let pi = &body.elements[i].flat;
             let x = pi.centroid;
             let n = pi.normal;
+            if reciprocity && i != e {
+                let src = &body.elements[e].flat;
+                if one_point_both_ways(pi, src, fs, settings) {
+                    if i > e {
+                        continue; // the transposed entry of task i
+                    }
+                    let kv = kernel(x, false, src, &gauss[e], fs, settings);
+                    let (sys, pot, g) = entries(&kv, kv.rankine, n, src.normal, potential_formulation);
+                    // the transposed pair (collocation e, source i)
+                    let ratio = pi.area / src.area;
+                    let gt = kv.grad_source.map(|v| v * ratio);
+                    let gf = kv.grad_field.map(|v| v * ratio);
+                    let sys_t = if potential_formulation {
+                        gf[0] * n[0] + gf[1] * n[1] + gf[2] * n[2]
+                    } else {
+                        let ns = src.normal;
+                        gt[0] * ns[0] + gt[1] * ns[1] + gt[2] * ns[2]
+                    };
+                    unsafe {
+                        out[0].set(i, e, sys);
+                        out[1].set(i, e, pot);
+                        out[0].set(e, i, sys_t);
+                        out[1].set(e, i, pot * ratio);
+                        if want_grad {
+                            for k in 0..3 {
+                                out[2 + k].set(i, e, g[k]);
+                                out[2 + k].set(e, i, gt[k]);
+                            }
+                        }
+                    }
+                    continue;
+                }
+            }
+            let mut acc = [[ZERO; 5]; 4];
             for m in 0..nimg {
                 let j = body.full_index(m, e);
                 let src = &body.elements[j].flat;
                 let is_self = m == 0 && e == i;
-                let pre = far_wave.as_ref().and_then(|w| {
-                    let (a, b) = match i.cmp(&e) {
-                        std::cmp::Ordering::Less => (i, e),
-                        std::cmp::Ordering::Greater => (e, i),
-                        std::cmp::Ordering::Equal => return None,
-                    };
-                    let v = &w[a][b - a - 1];
-                    v.g.re.is_finite().then_some(v)
-                });
-                let kv = kernel(x, is_self, src, &gauss[j], fs, settings, pre);
-                let (mut rankine, wave, g) = (kv.rankine, kv.wave, kv.grad_field);
+                let kv = kernel(x, is_self, src, &gauss[j], fs, settings);
+                let mut rankine = kv.rankine;
                 if settings.panel_averaged_potential && !potential_formulation {
                     // Rankine potential averaged over the collocation panel (2×2 Gauss)
                     // instead of its centroid value, for near source panels.
@@ -481,23 +558,14 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
                         rankine = rankine_average(&gauss[i], src, &gauss[j], fs, settings);
                     }
                 }
-                let phi = wave + rankine;
-                let dn = if potential_formulation {
-                    // normal dipole on the source panel: n_ξ · ∇_ξ
-                    let ns = src.normal;
-                    let gs = kv.grad_source;
-                    gs[0] * ns[0] + gs[1] * ns[1] + gs[2] * ns[2]
-                } else {
-                    g[0] * n[0] + g[1] * n[1] + g[2] * n[2]
-                };
-                for p in 0..np {
+                let (sys, phi, g) = entries(&kv, rankine, n, src.normal, potential_formulation);
+                for (p, a) in acc.iter_mut().enumerate().take(np) {
                     let s = body.parity_sign(p, m);
-                    let base = p * nmat * ne + i;
-                    col[base] += dn * s;
-                    col[base + ne] += phi * s;
+                    a[0] += sys * s;
+                    a[1] += phi * s;
                     if want_grad {
                         for k in 0..3 {
-                            col[base + (2 + k) * ne] += g[k] * s;
+                            a[2 + k] += g[k] * s;
                         }
                     }
                 }
@@ -505,28 +573,30 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
             if i == e {
                 // jump term: +1/2 on body rows (fluid side), −1/2 on lid rows (interior side)
                 let half = if i < body.n_body { 0.5 } else { -0.5 };
-                for p in 0..np {
-                    col[p * nmat * ne + i] += half;
+                for a in acc.iter_mut().take(np) {
+                    a[0] += half;
+                }
+            }
+            for (p, a) in acc.iter().enumerate().take(np) {
+                for k in 0..nmat {
+                    unsafe { out[p * nmat + k].set(i, e, a[k]) };
                 }
             }
         }
     });
-    drop(far_wave);
-    // gather each matrix, columns in parallel
-    let take = |p: usize, k: usize| {
-        let off = (p * nmat + k) * ne;
-        let mut m = Mat::<C>::zeros(ne, ne);
-        m.par_col_chunks_mut(1).enumerate().for_each(|(e, mut col)| {
-            let src = &data[e * stride + off..e * stride + off + ne];
-            for (i, v) in src.iter().enumerate() {
-                col[(i, 0)] = *v;
-            }
-        });
-        m
-    };
-    let system = (0..np).map(|p| take(p, 0)).collect();
-    let potential = (0..np).map(|p| take(p, 1)).collect();
-    let gradient = want_grad.then(|| (0..np).map(|p| std::array::from_fn(|k| take(p, 2 + k))).collect());
+    drop(out);
+    let mut mats = mats.into_iter();
+    let mut system = Vec::with_capacity(np);
+    let mut potential = Vec::with_capacity(np);
+    let mut gradient = Vec::with_capacity(np);
+    for _ in 0..np {
+        system.push(mats.next().expect("system matrix"));
+        potential.push(mats.next().expect("potential matrix"));
+        if want_grad {
+            gradient.push(std::array::from_fn(|_| mats.next().expect("gradient matrix")));
+        }
+    }
+    let gradient = want_grad.then_some(gradient);
     Influence {
         system,
         formulation: settings.formulation,
@@ -555,7 +625,7 @@ pub fn potential_at_points(
                 .iter()
                 .zip(&gauss)
                 .map(|(el, g)| {
-                    let kv = kernel(x, false, &el.flat, g, fs, settings, None);
+                    let kv = kernel(x, false, &el.flat, g, fs, settings);
                     kv.wave + kv.rankine
                 })
                 .collect()

@@ -643,3 +643,131 @@ fn catamaran_cross_deck_loads_tend_to_zero_speed() {
     // the reported RAOs tend to the loads' RAOs too: on these grid frequencies
     // they differ by the direct/Haskind difference only
 }
+
+/// A cargo-ship-like hull within the limits of the simplified Ikeda method
+/// (Kawahara, Maekawa & Ikeda 2011): L = 150 m, B = 24 m, d = 8 m, rounded
+/// bilge R = 3 m on the parallel middle body (C_m = 0.98), tapered ends.
+fn cargo_hull() -> Hull {
+    let (l, b, d, r0): (f64, f64, f64, f64) = (150.0, 24.0, 8.0, 3.0);
+    let mut rows = Vec::new();
+    for i in 0..31 {
+        let xi = -1.0 + 2.0 * i as f64 / 30.0;
+        let f = if xi.abs() < 0.4 {
+            1.0
+        } else {
+            1.0 - ((xi.abs() - 0.4) / 0.6).powi(2)
+        };
+        let hb = 0.5 * b * f;
+        let r = r0.min(hb);
+        for k in 0..=24 {
+            let z = d * k as f64 / 24.0;
+            let y = if z < r {
+                hb - r + (r * r - (r - z) * (r - z)).max(0.0).sqrt()
+            } else {
+                hb
+            };
+            rows.push([0.5 * l * xi, z, y.max(0.0)]);
+        }
+    }
+    Hull::from_offset_rows("cargo", &rows, d, Layout::Monohull, "cargo").expect("hull")
+}
+
+/// Ikeda components against the simplified Ikeda method (SI; Kawahara,
+/// Maekawa & Ikeda 2011, "A simple prediction formula of roll damping of
+/// conventional cargo ships on the basis of Ikeda's method and its
+/// limitation": regression formulas fitted to Ikeda's method for a series of
+/// cargo ships, in terms of C_b, B/d, C_m, OG/d, b_BK/B, l_BK/L, φ_a, ω̂).
+/// Reference numbers from the peer implementation `rolldecay-estimators`
+/// 0.6.0 (PyPI), `simplified_ikeda.calculate_roll_damping`, for the
+/// `cargo_hull` parameters (C_b = 0.7787, C_m = 0.979, B/d = 3, OG = −2 m, keels
+/// 0.4 m × 45 m; script and output in tests/data/README.md). Non-dimensional
+/// B̂ = B/(ρ∇B²)·√(B/2g). What is compared and how closely:
+/// - friction: the same Kato formula except S_f = L(1.75d + C_bB) in SI vs
+///   L(1.7d + C_bB) here (1.2 % smaller): bound 2 %;
+/// - bilge keels, ours B_N + B_H (no wave part) vs SI's B̂_BK: a regression of
+///   Ikeda's keel components over a different hull family with the same
+///   parameters: bound 20 % (measured +10.0, −11.3, +10.0 %);
+/// - wave (potential) roll damping about G: ours from the strip sections
+///   (B₄₄ + 2z_G B₂₄ + z_G² B₂₂ of the Frank sections, 12 panels per half) vs
+///   SI's regression of the wave component: printed only — ours is 2.0× (ω =
+///   0.5) and 2.5× (ω = 0.35) SI's, unresolved (SI fits the wave damping of its
+///   series' real sections with a Gaussian in ln ω̂; ours are the validated
+///   Frank coefficients of this hull's rounded-rectangle sections);
+/// - eddy: ours is 0.52 of SI's (all three rows): a real discrepancy between the
+///   sectional Ikeda formula on this hull's sections (rounded rectangles at
+///   every station, σ ≥ 0.98 on the middle body) and SI's regression over
+///   real cargo-ship sections, not resolved here; asserted only within a
+///   factor 2.5 and listed as open in docs/validation/strip.md.
+#[test]
+fn ikeda_components_against_the_simplified_ikeda_method() {
+    use moorsim_strip::ikeda::{BilgeKeels, IkedaRoll, components};
+    let h = cargo_hull();
+    let hs = h.hydrostatics();
+    let cb = hs.volume_m3 / (150.0 * 24.0 * 8.0);
+    let cm = h.stations[15].section.area() / (24.0 * 8.0);
+    assert!(
+        (cb - 0.7787).abs() < 1e-4 && (cm - 0.979).abs() < 1e-3,
+        "{cb} {cm}"
+    );
+    // (φ_a deg, ω rad/s, SI friction, SI eddy, SI bilge keel, SI wave)
+    let si = [
+        (10.0, 0.5, 3.329083e-05, 1.636368e-03, 4.625483e-03, 8.995584e-04),
+        (5.0, 0.5, 3.329083e-05, 8.181842e-04, 2.649331e-03, 8.995584e-04),
+        (10.0, 0.35, 2.785311e-05, 1.145458e-03, 3.237838e-03, 1.025167e-04),
+    ];
+    // the radiation matrices about the water-line origin do not depend on the
+    // mass; G only has to give a stable model (z_G = 2 m is applied below)
+    let mass = MassProperties {
+        vcg_m: 0.0,
+        roll_gyradius_m: 9.0,
+        pitch_gyradius_m: None,
+        yaw_gyradius_m: None,
+    };
+    let model =
+        StripModel::new(h.clone(), settings(), mass, RollDamping::FractionOfCritical(0.0)).expect("model");
+    let nd = (24.0f64 / (2.0 * 9.81)).sqrt() / (1025.0 * hs.volume_m3 * 24.0 * 24.0);
+    for (phi, w, f_si, e_si, bk_si, bw_si) in si {
+        let c = components(
+            &h,
+            &IkedaRoll {
+                roll_amplitude_rad: f64::to_radians(phi),
+                kinematic_viscosity_m2_s: 1.14e-6,
+                bilge_keels: Some(BilgeKeels {
+                    breadth_m: 0.4,
+                    length_m: 45.0,
+                }),
+                demihull_heave_drag_coefficient: None,
+            },
+            1025.0,
+            2.0,
+            w,
+            0.0,
+        )
+        .expect("ikeda");
+        let (f, e, bk) = (
+            c.friction * nd,
+            c.eddy * nd,
+            (c.bilge_keel_normal + c.bilge_keel_hull_pressure) * nd,
+        );
+        println!(
+            "cargo hull φa = {phi}°, ω = {w}: friction {f:.4e} (SI {f_si:.4e}, {:+.1} %), eddy {e:.4e} (SI {e_si:.4e}, ratio {:.2}), bilge keels N+H {bk:.4e} = {:.4e} + {:.4e} (SI {bk_si:.4e}, {:+.1} %)",
+            100.0 * (f / f_si - 1.0),
+            e / e_si,
+            c.bilge_keel_normal * nd,
+            c.bilge_keel_hull_pressure * nd,
+            100.0 * (bk / bk_si - 1.0)
+        );
+        let b_wave = {
+            let (_, b) = model.radiation_matrices(w, 0.0);
+            let zg = 2.0;
+            (b[3][3] + 2.0 * zg * b[1][3] + zg * zg * b[1][1]) * nd
+        };
+        println!(
+            "cargo hull ω = {w}: wave damping about G {b_wave:.4e} (SI {bw_si:.4e}, {:+.1} %)",
+            100.0 * (b_wave / bw_si - 1.0)
+        );
+        assert!((f / f_si - 1.0).abs() < 0.02);
+        assert!((bk / bk_si - 1.0).abs() < 0.2);
+        assert!(e / e_si > 1.0 / 2.5 && e / e_si < 2.5);
+    }
+}

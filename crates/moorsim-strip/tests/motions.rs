@@ -771,3 +771,4 @@ fn ikeda_components_against_the_simplified_ikeda_method() {
         assert!(e / e_si > 1.0 / 2.5 && e / e_si < 2.5);
     }
 }
+

@@ -1,10 +1,12 @@
-//! Viscous roll damping by Ikeda's component method for a naked monohull
-//! (Himeno 1981, "Prediction of ship roll damping — state of the art",
-//! Univ. Michigan NA&ME report 239, §3; the same formulas as ITTC
-//! Recommended Procedure 7.5-02-07-04.5, 2011, §2.2.2–2.2.4): skin friction,
-//! eddy making and hull lift, each as an equivalent linear damping
-//! coefficient B (N·m·s/rad) at roll frequency ω and amplitude φ_a. The wave
-//! (potential) part comes from the strip sections themselves.
+//! Viscous roll damping by Ikeda's component method for a monohull or a
+//! catamaran (Himeno 1981, "Prediction of ship roll damping — state of the
+//! art", Univ. Michigan NA&ME report 239, §3; the same formulas as ITTC
+//! Recommended Procedure 7.5-02-07-04.5, 2011, §2.2.2–2.2.5): skin friction,
+//! eddy making, hull lift and bilge keels (normal force and hull pressure),
+//! plus for catamarans the heave cross-flow drag of the demihulls, each as an
+//! equivalent linear damping coefficient B (N·m·s/rad) at roll frequency ω
+//! and amplitude φ_a. The wave (potential) part comes from the strip
+//! sections themselves.
 //!
 //! Notation: L length, B beam, d draft, C_b block coefficient, OG the height
 //! of the water line above the roll axis G (OG = −z_G, positive when G is

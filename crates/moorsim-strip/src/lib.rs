@@ -11,7 +11,8 @@
 //!   sway, heave and roll; optional irregular-frequency removal (interior
 //!   water-line lid), the ω → ∞ / rigid-lid limits, and the directly solved
 //!   diffraction problem for per-hull exciting forces.
-//! - [`ikeda`]: Ikeda's friction, eddy and lift roll damping (Himeno 1981).
+//! - [`ikeda`]: Ikeda's friction, eddy, lift and bilge-keel roll damping
+//!   (Himeno 1981), and its catamaran form (demihull terms + heave cross-flow drag).
 //! - [`motions`]: STF strip integration with forward speed, RAOs, vertical
 //!   loads, added resistance, catamaran cross-deck loads (zero and forward speed).
 //! - [`ursell`]: Ursell's multipole solution for the semicircle (the

@@ -32,6 +32,15 @@
 //! problem no longer has the free-surface eigen-solutions that cause the
 //! irregular frequencies. The lid carries no pressure force.
 //!
+//! **Potential formulation** ([`Formulation::Potential`], Green's second
+//! identity): (½I + D)φ = S V_n on the body. With the lid (extended equation,
+//! after Lee, Newman & Zhu 1996's idea for the potential formulation): a single
+//! layer μ on the lid is added to the representation, φ = ∫V_nΓ − ∫φ∂Γ/∂n_ξ + ∫_L μΓ,
+//! and the interior field of that representation is required to vanish on the
+//! lid, ψ = −Dφ + S_L μ + S V_n = 0 there. The exact solution has μ = 0; the
+//! interior problem now has a Dirichlet condition on the whole of its boundary,
+//! so no eigen-solutions (irregular frequencies) are left.
+//!
 //! One dense complex LU (faer, partial pivoting, rayon-parallel) per parity
 //! and frequency serves all right-hand sides (6 radiation + all headings).
 
@@ -116,12 +125,13 @@ pub struct SolverSettings {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Formulation {
     /// Source distribution ("indirect" method): σ/2 + ∫σ ∂Γ/∂n_x = V_n, then φ = ∫σΓ.
-    /// Gives the velocity on the body (near-field drift) and supports the lid.
+    /// Gives the velocity on the body (near-field drift).
     #[default]
     Source,
     /// Green's second identity ("direct" method, as WAMIT's low-order method):
     /// φ/2 + ⨍φ ∂Γ/∂n_ξ = ∫ V_n Γ, solved for the potential itself. Forces
-    /// converge faster with the mesh (module docs); no body velocities, no lid.
+    /// converge faster with the mesh on smooth bodies (module docs); no body
+    /// velocities; the lid by the extended equation of the module docs.
     Potential,
 }
 
@@ -461,8 +471,12 @@ fn one_point_both_ways(
     }
 }
 
-/// The matrix entries of one (collocation i, source j) pair: system
-/// (normal-derivative or normal-dipole), potential, and the field gradient.
+/// The matrix entries of one (collocation i, source j) pair: system, potential,
+/// and the field gradient. The system entry is the normal derivative n_i·∇_x
+/// (source formulation) or, in the potential formulation, the normal dipole
+/// n_j·∇_ξ between body panels and, with the lid (extended equation, module
+/// docs), −S for a lid source seen from the body, −D for a body panel seen
+/// from the lid, +S between lid panels.
 #[inline]
 fn entries(
     kv: &KernelValue,
@@ -470,15 +484,23 @@ fn entries(
     n_field: [f64; 3],
     n_source: [f64; 3],
     potential_formulation: bool,
+    lid_row: bool,
+    lid_source: bool,
 ) -> (C, C, [C; 3]) {
     let g = kv.grad_field;
+    let pot = kv.wave + rankine;
     let sys = if potential_formulation {
-        let gs = kv.grad_source;
-        gs[0] * n_source[0] + gs[1] * n_source[1] + gs[2] * n_source[2]
+        if lid_source {
+            if lid_row { pot } else { -pot }
+        } else {
+            let gs = kv.grad_source;
+            let d = gs[0] * n_source[0] + gs[1] * n_source[1] + gs[2] * n_source[2];
+            if lid_row { -d } else { d }
+        }
     } else {
         g[0] * n_field[0] + g[1] * n_field[1] + g[2] * n_field[2]
     };
-    (sys, kv.wave + rankine, g)
+    (sys, pot, g)
 }
 
 /// Assemble the influence matrices of `body` for the free-surface condition `fs`.
@@ -517,22 +539,39 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
                         continue; // the transposed entry of task i
                     }
                     let kv = kernel(x, false, src, &gauss[e], fs, settings);
-                    let (sys, pot, g) = entries(&kv, kv.rankine, n, src.normal, potential_formulation);
-                    // the transposed pair (collocation e, source i)
+                    let (lid_i, lid_e) = (i >= body.n_body, e >= body.n_body);
+                    let (sys, pot, g) = entries(
+                        &kv,
+                        kv.rankine,
+                        n,
+                        src.normal,
+                        potential_formulation,
+                        lid_i,
+                        lid_e,
+                    );
+                    // the transposed pair (collocation e, source i): G(x_e; c_i) = G(x_i; c_e),
+                    // ∇_x G(x_e; c_i) = ∇_ξ G(x_i; ξ)|c_e, ∇_ξ G(x_e; ξ)|c_i = ∇_x G(x_i; c_e)
                     let ratio = pi.area / src.area;
-                    let gt = kv.grad_source.map(|v| v * ratio);
-                    let gf = kv.grad_field.map(|v| v * ratio);
-                    let sys_t = if potential_formulation {
-                        gf[0] * n[0] + gf[1] * n[1] + gf[2] * n[2]
-                    } else {
-                        let ns = src.normal;
-                        gt[0] * ns[0] + gt[1] * ns[1] + gt[2] * ns[2]
+                    let transposed = KernelValue {
+                        rankine: kv.rankine * ratio,
+                        wave: kv.wave * ratio,
+                        grad_field: kv.grad_source.map(|v| v * ratio),
+                        grad_source: kv.grad_field.map(|v| v * ratio),
                     };
+                    let (sys_t, pot_t, gt) = entries(
+                        &transposed,
+                        transposed.rankine,
+                        src.normal,
+                        n,
+                        potential_formulation,
+                        lid_e,
+                        lid_i,
+                    );
                     unsafe {
                         out[0].set(i, e, sys);
                         out[1].set(i, e, pot);
                         out[0].set(e, i, sys_t);
-                        out[1].set(e, i, pot * ratio);
+                        out[1].set(e, i, pot_t);
                         if want_grad {
                             for k in 0..3 {
                                 out[2 + k].set(i, e, g[k]);
@@ -558,7 +597,15 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
                         rankine = rankine_average(&gauss[i], src, &gauss[j], fs, settings);
                     }
                 }
-                let (sys, phi, g) = entries(&kv, rankine, n, src.normal, potential_formulation);
+                let (sys, phi, g) = entries(
+                    &kv,
+                    rankine,
+                    n,
+                    src.normal,
+                    potential_formulation,
+                    i >= body.n_body,
+                    e >= body.n_body,
+                );
                 for (p, a) in acc.iter_mut().enumerate().take(np) {
                     let s = body.parity_sign(p, m);
                     a[0] += sys * s;
@@ -570,8 +617,9 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
                     }
                 }
             }
-            if i == e {
-                // jump term: +1/2 on body rows (fluid side), −1/2 on lid rows (interior side)
+            if i == e && !(potential_formulation && i >= body.n_body) {
+                // jump term: +1/2 on body rows (fluid side), −1/2 on lid rows (interior
+                // side; the potential formulation's lid rows have none: their diagonal is S)
                 let half = if i < body.n_body { 0.5 } else { -0.5 };
                 for a in acc.iter_mut().take(np) {
                     a[0] += half;
@@ -661,13 +709,6 @@ pub struct FieldSolution {
 /// element J; lid rows are set to 0 internally). One LU per parity.
 pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSolution> {
     let potential_formulation = inf.formulation == Formulation::Potential;
-    if potential_formulation && body.n_elements() > body.n_body {
-        return Err(Error::invalid(
-            "formulation",
-            "the potential formulation does not support the irregular-frequency lid; \
-             use the source formulation or switch the lid off",
-        ));
-    }
     let ne = body.n_elements();
     let nimg = body.images.len();
     let nf = ne * nimg;
@@ -695,9 +736,16 @@ pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSol
             }
             s / nimg as f64
         });
-        // potential formulation: (½I + D) φ = S V_n
+        // potential formulation: (½I + D) φ − S_L μ = S V_n on the body and
+        // −D φ + S_L μ = −S V_n on the lid (module docs)
         let b = if potential_formulation {
-            crate::iterative::par_matmul(&inf.potential[p], &b)
+            let mut sb = crate::iterative::par_matmul(&inf.potential[p], &b);
+            for e in body.n_body..ne {
+                for k in 0..nr {
+                    sb[(e, k)] = -sb[(e, k)];
+                }
+            }
+            sb
         } else {
             b
         };
@@ -755,7 +803,18 @@ pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSol
         }
     }
     let dipole = if potential_formulation {
-        sigma = rhs.to_vec();
+        // single layer: V_n on the body, the lid's μ; double layer: φ on the body
+        let mut mu = rhs.to_vec();
+        for m in 0..nimg {
+            for e in body.n_body..ne {
+                let j = body.full_index(m, e);
+                for k in 0..nr {
+                    mu[k][j] = potential[k][j];
+                    potential[k][j] = ZERO;
+                }
+            }
+        }
+        sigma = mu;
         Some(potential.clone())
     } else {
         None

@@ -3,7 +3,8 @@
 //! damping turns negative and the coefficients jump near the first eigenfrequency
 //! of the interior Dirichlet problem, ω² = g k coth(kT) with k = π√(1/L² + 1/B²)
 //! (1.857 rad/s); with the lid (extended boundary integral equation) they are
-//! smooth and B33 > 0.
+//! smooth and B33 > 0. The same for the potential formulation with its
+//! extended equation (lid unknowns μ, interior potential ψ = 0 on the lid).
 
 use moorsim_bem::analysis::{AnalysisSpec, solve_frequency};
 use moorsim_bem::{BemBody, SolverSettings};
@@ -63,8 +64,16 @@ fn spec(omega: &[f64]) -> AnalysisSpec {
     }
 }
 
-/// Heave (A33, B33) at each ω, with or without the lid.
+/// Heave (A33, B33) at each ω, with or without the lid (source formulation).
 fn heave(with_lid: bool, omega: &[f64]) -> Vec<(f64, f64)> {
+    heave_with(with_lid, omega, moorsim_bem::solver::Formulation::Source)
+}
+
+fn heave_with(
+    with_lid: bool,
+    omega: &[f64],
+    formulation: moorsim_bem::solver::Formulation,
+) -> Vec<(f64, f64)> {
     let half = box_barge(L, B, T, 16, 4, 2, true).expect("mesh");
     let q = quarter(&half);
     let lid = with_lid.then(|| {
@@ -73,7 +82,8 @@ fn heave(with_lid: bool, omega: &[f64]) -> Vec<(f64, f64)> {
             .expect("lid")
     });
     let body = BemBody::new(&q, lid.as_ref()).expect("body");
-    let s = spec(omega);
+    let mut s = spec(omega);
+    s.settings.formulation = formulation;
     omega
         .iter()
         .map(|&w| {
@@ -138,4 +148,38 @@ fn lid_removes_the_irregular_frequency_of_a_box_barge() {
     // of a smooth curve is O(Δω² B″) ≪ the jump of the unremoved resonance.
     assert!(rb0 > 5.0 * rb1, "B33 roughness: no lid {rb0}, lid {rb1}");
     assert!(ra0 > 5.0 * ra1, "A33 roughness: no lid {ra0}, lid {ra1}");
+}
+
+/// The potential formulation's lid (module docs of `solver`): without it the
+/// same irregular frequency appears (B33 < 0 near 1.86 rad/s); with it B33 > 0
+/// and smooth. (On this coarse 144-panel box the two formulations differ by up
+/// to 7 % in A33 and 30 % in B33; they converge to the same values from opposite
+/// sides with the mesh: table in docs/validation/bem.md.)
+#[test]
+fn potential_formulation_lid_removes_the_irregular_frequency() {
+    use moorsim_bem::solver::Formulation;
+    let omega: Vec<f64> = (0..13).map(|i| 1.60 + 0.05 * i as f64).collect();
+    let bare = heave_with(false, &omega, Formulation::Potential);
+    let lid = heave_with(true, &omega, Formulation::Potential);
+    let source = heave(true, &omega);
+    for (((w, a), b), c) in omega.iter().zip(&bare).zip(&lid).zip(&source) {
+        println!(
+            "potential formulation omega {w:.2}: no lid A33 {:.4e} B33 {:.4e} | lid A33 {:.4e} B33 {:.4e} | source + lid A33 {:.4e} B33 {:.4e}",
+            a.0, a.1, b.0, b.1, c.0, c.1
+        );
+    }
+    let b_bare: Vec<f64> = bare.iter().map(|p| p.1).collect();
+    let b_lid: Vec<f64> = lid.iter().map(|p| p.1).collect();
+    let a_lid: Vec<f64> = lid.iter().map(|p| p.0).collect();
+    assert!(b_lid.iter().all(|&b| b > 0.0), "B33 with lid: {b_lid:?}");
+    assert!(
+        b_bare.iter().any(|&b| b < 0.0),
+        "B33 without lid never negative: {b_bare:?}"
+    );
+    let (rb0, rb1) = (roughness(&b_bare), roughness(&b_lid));
+    println!(
+        "potential formulation roughness B33 no lid {rb0:.3} lid {rb1:.4}, A33 lid {:.4}",
+        roughness(&a_lid)
+    );
+    assert!(rb0 > 5.0 * rb1, "B33 roughness: no lid {rb0}, lid {rb1}");
 }

@@ -49,6 +49,7 @@ fn reciprocity_shortcut_equals_the_full_assembly() {
     let cases = [
         (deep, Formulation::Source, true, true),
         (deep, Formulation::Potential, false, false),
+        (deep, Formulation::Potential, true, false),
         (finite, Formulation::Source, false, true),
         (finite, Formulation::Potential, false, false),
         (

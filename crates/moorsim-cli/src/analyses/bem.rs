@@ -477,20 +477,20 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
     Ok(Value::Object(s))
 }
 
-/// `formulation`: "auto" (default) takes the potential formulation unless the
-/// lid or near-field drift needs the source one.
+/// `formulation`: "auto" (default) takes the potential formulation unless
+/// near-field drift needs the source one (the body velocities).
 fn formulation(case: &Case, lc: &LoadCase, spec: &BemSpec, near_field_drift: bool) -> Result<Formulation> {
     let key = "analysis.bem.formulation";
-    let needs_sources = spec.irregular_frequency_removal || near_field_drift;
     match spec.formulation.as_deref().unwrap_or("auto") {
-        "auto" if needs_sources => Ok(Formulation::Source),
-        "auto" | "potential" if !needs_sources => Ok(Formulation::Potential),
-        "potential" => Err(case.key_error(
+        "auto" if near_field_drift => Ok(Formulation::Source),
+        "auto" => Ok(Formulation::Potential),
+        "potential" if near_field_drift => Err(case.key_error(
             lc,
             key,
-            "the potential formulation gives neither the body velocities of near-field drift nor the \
-             irregular-frequency lid: use \"source\" or \"auto\", or drop the lid and \"near_field\"",
+            "the potential formulation does not give the body velocities that near-field drift needs: \
+             use \"source\" or \"auto\", or drop \"near_field\" from drift",
         )),
+        "potential" => Ok(Formulation::Potential),
         "source" => Ok(Formulation::Source),
         other => Err(case.key_error(
             lc,

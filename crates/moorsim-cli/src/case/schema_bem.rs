@@ -76,7 +76,7 @@ pub struct BemSpec {
     pub near_field_ratio: Option<f64>,
     /// Boundary integral equation: "potential" (Green's identity, as WAMIT's
     /// low-order method: the more accurate forces), "source" (source
-    /// distribution: needed for near-field drift and the lid) or "auto"
-    /// (default: potential unless the lid or near-field drift asks for sources).
+    /// distribution: needed for near-field drift) or "auto" (default:
+    /// potential unless near-field drift asks for sources).
     pub formulation: Option<String>,
 }

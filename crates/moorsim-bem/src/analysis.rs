@@ -148,6 +148,24 @@ fn radiation_rhs(body: &BemBody) -> Vec<Vec<C>> {
 
 /// Solve one frequency.
 pub fn solve_frequency(body: &BemBody, spec: &AnalysisSpec, omega: f64) -> Result<FrequencyResult> {
+    solve_frequency_with_field(body, spec, omega).map(|s| s.result)
+}
+
+/// The results of one frequency with the solution they came from.
+pub struct SolvedFrequency {
+    pub result: FrequencyResult,
+    pub field: FieldSolution,
+    pub free_surface: FreeSurface,
+    pub settings: SolverSettings,
+}
+
+/// [`solve_frequency`], keeping the boundary-integral solution (for field
+/// evaluations such as [`control_surface_drift`]).
+pub fn solve_frequency_with_field(
+    body: &BemBody,
+    spec: &AnalysisSpec,
+    omega: f64,
+) -> Result<SolvedFrequency> {
     if !(omega > 0.0 && omega.is_finite()) {
         return Err(Error::invalid(
             "omega_rad_s",
@@ -444,7 +462,7 @@ pub fn solve_frequency(body: &BemBody, spec: &AnalysisSpec, omega: f64) -> Resul
     } else {
         None
     };
-    Ok(FrequencyResult {
+    let result = FrequencyResult {
         omega_rad_s: omega,
         wave_number_rad_m: k,
         added_mass: a,
@@ -460,7 +478,100 @@ pub fn solve_frequency(body: &BemBody, spec: &AnalysisSpec, omega: f64) -> Resul
         kochin_total,
         kochin_total_beta: kochin_beta,
         kochin_radiation: h_rad,
+    };
+    Ok(SolvedFrequency {
+        result,
+        field: sol,
+        free_surface: fs,
+        settings,
     })
+}
+
+/// Mean drift [F_x, F_y, M_z] per unit amplitude² and heading by momentum
+/// conservation through the closed control surface `cs`
+/// ([`crate::control_surface`]); deep water, source formulation.
+pub fn control_surface_drift(
+    body: &BemBody,
+    spec: &AnalysisSpec,
+    omega: f64,
+    cs: &crate::control_surface::ControlSurface,
+) -> Result<Vec<[f64; 3]>> {
+    if spec.water.depth != WaterDepth::Infinite {
+        return Err(Error::invalid(
+            "control_surface",
+            "implemented for infinite depth only",
+        ));
+    }
+    let mut spec = spec.clone();
+    spec.settings.formulation = Formulation::Source;
+    let solved = solve_frequency_with_field(body, &spec, omega)?;
+    let (surface, waterline) = cs.points();
+    let xs: Vec<[f64; 3]> = surface.iter().map(|p| p.x_m).collect();
+    let xw: Vec<[f64; 3]> = waterline.iter().map(|p| p.x_m).collect();
+    let fields = crate::solver::field_at_points(
+        body,
+        solved.free_surface,
+        &solved.settings,
+        &xs,
+        &solved.field.sigma,
+    );
+    let wl = crate::solver::potential_at_points(
+        body,
+        solved.free_surface,
+        &solved.settings,
+        &xw,
+        &solved.field.sigma,
+    );
+    let (g, k) = (spec.water.g_m_s2, omega * omega / spec.water.g_m_s2);
+    let iw = C::new(0.0, omega);
+    let out = spec
+        .headings_deg
+        .iter()
+        .enumerate()
+        .map(|(ib, b)| {
+            let beta = b.to_radians();
+            let xi = &solved.result.rao[ib];
+            let total: Vec<(C, [C; 3])> = xs
+                .iter()
+                .enumerate()
+                .map(|(q, &x)| {
+                    let (mut phi, mut v) = incident_deep(omega, k, g, beta, x);
+                    let d = fields[6 + ib][q];
+                    phi += d.0;
+                    for c in 0..3 {
+                        v[c] += d.1[c];
+                    }
+                    for j in 0..6 {
+                        let r = fields[j][q];
+                        phi += iw * xi[j] * r.0;
+                        for c in 0..3 {
+                            v[c] += iw * xi[j] * r.1[c];
+                        }
+                    }
+                    (phi, v)
+                })
+                .collect();
+            let wl_total: Vec<C> = xw
+                .iter()
+                .enumerate()
+                .map(|(q, &x)| {
+                    incident_deep(omega, k, g, beta, x).0
+                        + wl[6 + ib][q]
+                        + (0..6).map(|j| iw * xi[j] * wl[j][q]).sum::<C>()
+                })
+                .collect();
+            crate::control_surface::mean_drift(
+                &surface,
+                &total,
+                &waterline,
+                &wl_total,
+                spec.water.rho_kg_m3,
+                g,
+                omega,
+            )
+        })
+        .collect();
+    Ok(out)
 }
 
 /// Solve a 6×6 complex system by Gaussian elimination with partial pivoting.

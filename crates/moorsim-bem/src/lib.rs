@@ -21,6 +21,7 @@
 
 pub mod analysis;
 pub mod body;
+pub mod control_surface;
 pub mod drift;
 pub mod green;
 pub mod iterative;

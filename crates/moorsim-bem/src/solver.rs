@@ -689,6 +689,40 @@ pub fn potential_at_points(
         .collect()
 }
 
+/// The disturbance potential and its gradient at field points `points_m` (in
+/// the fluid, off the body) of the source solutions `sigma`: [problem][point].
+pub fn field_at_points(
+    body: &BemBody,
+    fs: FreeSurface,
+    settings: &SolverSettings,
+    points_m: &[[f64; 3]],
+    sigma: &[Vec<C>],
+) -> Vec<Vec<(C, [C; 3])>> {
+    let gauss: Vec<[([f64; 3], f64); 4]> = body.elements.iter().map(|e| gauss_points_2x2(&e.flat)).collect();
+    let per_point: Vec<Vec<(C, [C; 3])>> = points_m
+        .par_iter()
+        .map(|&x| {
+            crate::iterative::clear_upper_simd_state();
+            let mut acc = vec![(ZERO, [ZERO; 3]); sigma.len()];
+            for (j, (el, g)) in body.elements.iter().zip(&gauss).enumerate() {
+                let kv = kernel(x, false, &el.flat, g, fs, settings);
+                let pot = kv.wave + kv.rankine;
+                for (a, s) in acc.iter_mut().zip(sigma) {
+                    let q = s[j];
+                    a.0 += pot * q;
+                    for c in 0..3 {
+                        a.1[c] += kv.grad_field[c] * q;
+                    }
+                }
+            }
+            acc
+        })
+        .collect();
+    (0..sigma.len())
+        .map(|p| per_point.iter().map(|v| v[p]).collect())
+        .collect()
+}
+
 /// The solution of several boundary-value problems on the full surface.
 #[derive(Debug, Clone)]
 pub struct FieldSolution {

@@ -563,7 +563,8 @@ fn catamaran_cross_deck_loads_balance() {
 /// must shrink like the interpolation error, h², when the grid is refined
 /// from 40 to 120 points (0.062 → 0.020 rad/s; ratio > 4 asserted, 9
 /// expected; measured 0.49 → 0.041, largest near the twin-hull gap
-/// responses in short head waves), and be < 0.1 on the fine grid.
+/// responses in short head waves), and be < 0.1 on the fine grid. Also
+/// following seas faster than the waves (ω_e < 0): balance to round-off.
 #[test]
 #[allow(clippy::needless_range_loop)]
 fn catamaran_cross_deck_loads_balance_at_forward_speed() {
@@ -592,6 +593,15 @@ fn catamaran_cross_deck_loads_balance_at_forward_speed() {
         "{rao_differences:?}"
     );
     assert!(rao_differences[1] < 0.1, "{rao_differences:?}");
+    // following seas faster than the waves (ω = 3.5 rad/s, ω_e = −0.41 rad/s:
+    // the conjugate radiation and diffraction problems): balance still exact
+    let m = catamaran_model(40);
+    let r = m.solve(u, &[3.5], &[0.0, 15.0]).expect("solve");
+    let loads = m.cross_deck_loads(&r).expect("cross-deck");
+    assert!(loads.omega_e_rad_s[0][0] < 0.0 && loads.omega_e_rad_s[1][0] < 0.0);
+    let (worst, _, _) = cross_deck_balance(&r, &loads);
+    println!("Fn 0.1, ω_e < 0: residual {worst:.1e}");
+    assert!(worst < 1e-9, "{worst}");
 }
 
 /// U → 0 continuity: the forward-speed loads tend to the zero-speed loads
@@ -771,4 +781,3 @@ fn ikeda_components_against_the_simplified_ikeda_method() {
         assert!(e / e_si > 1.0 / 2.5 && e / e_si < 2.5);
     }
 }
-

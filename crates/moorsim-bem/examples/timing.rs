@@ -1,7 +1,7 @@
 //! Development timing aid: `timing N [out.gdf]` (hemisphere, N panels around).
 //! MODE=assemble|frequency (default frequency), REPEAT=k, NPHI (polar panels,
 //! default N/4), ITER_MIN (SolverSettings::iterative_min_unknowns), DRIFT=1,
-//! FORMULATION=potential.
+//! FORMULATION=potential, FS=infinite (MODE=assemble without the wave part).
 //! With `out.gdf` the mesh is written for the Capytaine comparison
 //! (tests/data/README.md).
 use moorsim_bem::BemBody;
@@ -47,9 +47,14 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(1.0);
     let omega = (9.81f64 * kr).sqrt();
-    let fs = FreeSurface::Deep {
-        omega_rad_s: omega,
-        wave_number_rad_m: kr,
+    // FS=infinite assembles the ω → ∞ problem (no wave part), to time the rest
+    let fs = if std::env::var("FS").as_deref() == Ok("infinite") {
+        FreeSurface::InfiniteFrequency
+    } else {
+        FreeSurface::Deep {
+            omega_rad_s: omega,
+            wave_number_rad_m: kr,
+        }
     };
     let mut m = [[0.0; 6]; 6];
     for (i, row) in m.iter_mut().enumerate() {

@@ -505,11 +505,12 @@ fn entries(
 
 /// Assemble the influence matrices of `body` for the free-surface condition `fs`.
 ///
-/// One parallel task per stored source element e fills column e of every
-/// matrix, in place (disjoint elements per task). Without symmetry planes, pairs that use the one-point rule both
-/// ways ([`one_point_both_ways`]) are evaluated once (reciprocity): task e
-/// evaluates G(x_i; c_e) for i < e and also writes the transposed entry
-/// (row e, column i) from the source-point gradient, G(x_e; c_i) = G(x_i; c_e),
+/// The matrices are filled in place by parallel tasks that write disjoint
+/// elements: one task per source column with symmetry planes; without them,
+/// one task per pair of 64 × 64 tiles (I, J), I ≤ J, in which pairs that use the
+/// one-point rule both ways ([`one_point_both_ways`]) are evaluated once
+/// (reciprocity): G(x_i; c_e) gives the entry (i, e) and, from the source-point
+/// gradient, the transposed entry (e, i), G(x_e; c_i) = G(x_i; c_e),
 /// ∇_x G(x_e; c_i) = ∇_ξ G(x_i; ξ)|c_e, scaled by the area ratio A_i/A_e.
 pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> Influence {
     let ne = body.n_elements();
@@ -523,21 +524,91 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
     // matrices [parity][system, potential (, ∂/∂x, ∂/∂y, ∂/∂z)], written in place
     let mut mats: Vec<Mat<C>> = (0..np * nmat).map(|_| Mat::<C>::zeros(ne, ne)).collect();
     let out: Vec<SharedColumns> = mats.iter_mut().map(SharedColumns::new).collect();
-    (0..ne).into_par_iter().for_each(|e| {
-        crate::iterative::clear_upper_simd_state();
-        // SAFETY (all writes below): task e writes column e, except the rows i > e of
-        // the reciprocal pairs, which task i writes as its transposed entries (row i,
-        // column e); no element is written twice and none is read during assembly.
-        for i in 0..ne {
-            let pi = &body.elements[i].flat;
-            let x = pi.centroid;
-            let n = pi.normal;
-            if reciprocity && i != e {
-                let src = &body.elements[e].flat;
-                if one_point_both_ways(pi, src, fs, settings) {
-                    if i > e {
-                        continue; // the transposed entry of task i
+    // the entries of (collocation i, source column e) over all images, with the jump
+    let general = |i: usize, e: usize| -> [[C; 5]; 4] {
+        let pi = &body.elements[i].flat;
+        let x = pi.centroid;
+        let n = pi.normal;
+        let mut acc = [[ZERO; 5]; 4];
+        for m in 0..nimg {
+            let j = body.full_index(m, e);
+            let src = &body.elements[j].flat;
+            let is_self = m == 0 && e == i;
+            let kv = kernel(x, is_self, src, &gauss[j], fs, settings);
+            let mut rankine = kv.rankine;
+            if settings.panel_averaged_potential && !potential_formulation {
+                // Rankine potential averaged over the collocation panel (2×2 Gauss)
+                // instead of its centroid value, for near source panels.
+                let r = norm(sub(x, src.centroid));
+                if r < settings.near_field_ratio * src.radius.max(pi.radius) {
+                    rankine = rankine_average(&gauss[i], src, &gauss[j], fs, settings);
+                }
+            }
+            let (sys, phi, g) = entries(
+                &kv,
+                rankine,
+                n,
+                src.normal,
+                potential_formulation,
+                i >= body.n_body,
+                e >= body.n_body,
+            );
+            for (p, a) in acc.iter_mut().enumerate().take(np) {
+                let s = body.parity_sign(p, m);
+                a[0] += sys * s;
+                a[1] += phi * s;
+                if want_grad {
+                    for k in 0..3 {
+                        a[2 + k] += g[k] * s;
                     }
+                }
+            }
+        }
+        if i == e && !(potential_formulation && i >= body.n_body) {
+            // jump term: +1/2 on body rows (fluid side), −1/2 on lid rows (interior
+            // side; the potential formulation's lid rows have none: their diagonal is S)
+            let half = if i < body.n_body { 0.5 } else { -0.5 };
+            for a in acc.iter_mut().take(np) {
+                a[0] += half;
+            }
+        }
+        acc
+    };
+    // SAFETY of `write`: callers write each element once, from one task.
+    let write = |i: usize, e: usize, acc: &[[C; 5]; 4]| {
+        for (p, a) in acc.iter().enumerate().take(np) {
+            for k in 0..nmat {
+                unsafe { out[p * nmat + k].set(i, e, a[k]) };
+            }
+        }
+    };
+    if reciprocity {
+        // tiles of TILE × TILE; task (I, J), I ≤ J, owns tiles (I, J) and (J, I), so
+        // every element is written by exactly one task, and the transposed entries of
+        // the reciprocal pairs land in a cache-sized tile instead of across the matrix
+        const TILE: usize = 64;
+        let nt = ne.div_ceil(TILE);
+        let tiles: Vec<(usize, usize)> = (0..nt).flat_map(|a| (a..nt).map(move |b| (a, b))).collect();
+        tiles.into_par_iter().for_each(|(ti, tj)| {
+            crate::iterative::clear_upper_simd_state();
+            let rows = ti * TILE..((ti + 1) * TILE).min(ne);
+            for e in tj * TILE..((tj + 1) * TILE).min(ne) {
+                let src = &body.elements[e].flat;
+                for i in rows.clone() {
+                    if ti == tj && i > e {
+                        break; // the diagonal tile: pairs i ≤ e give both entries
+                    }
+                    if i == e {
+                        write(i, e, &general(i, e));
+                        continue;
+                    }
+                    let pi = &body.elements[i].flat;
+                    if !one_point_both_ways(pi, src, fs, settings) {
+                        write(i, e, &general(i, e));
+                        write(e, i, &general(e, i));
+                        continue;
+                    }
+                    let (x, n) = (pi.centroid, pi.normal);
                     let kv = kernel(x, false, src, &gauss[e], fs, settings);
                     let (lid_i, lid_e) = (i >= body.n_body, e >= body.n_body);
                     let (sys, pot, g) = entries(
@@ -567,71 +638,29 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
                         lid_e,
                         lid_i,
                     );
-                    unsafe {
-                        out[0].set(i, e, sys);
-                        out[1].set(i, e, pot);
-                        out[0].set(e, i, sys_t);
-                        out[1].set(e, i, pot_t);
-                        if want_grad {
-                            for k in 0..3 {
-                                out[2 + k].set(i, e, g[k]);
-                                out[2 + k].set(e, i, gt[k]);
-                            }
-                        }
-                    }
-                    continue;
-                }
-            }
-            let mut acc = [[ZERO; 5]; 4];
-            for m in 0..nimg {
-                let j = body.full_index(m, e);
-                let src = &body.elements[j].flat;
-                let is_self = m == 0 && e == i;
-                let kv = kernel(x, is_self, src, &gauss[j], fs, settings);
-                let mut rankine = kv.rankine;
-                if settings.panel_averaged_potential && !potential_formulation {
-                    // Rankine potential averaged over the collocation panel (2×2 Gauss)
-                    // instead of its centroid value, for near source panels.
-                    let r = norm(sub(x, src.centroid));
-                    if r < settings.near_field_ratio * src.radius.max(pi.radius) {
-                        rankine = rankine_average(&gauss[i], src, &gauss[j], fs, settings);
-                    }
-                }
-                let (sys, phi, g) = entries(
-                    &kv,
-                    rankine,
-                    n,
-                    src.normal,
-                    potential_formulation,
-                    i >= body.n_body,
-                    e >= body.n_body,
-                );
-                for (p, a) in acc.iter_mut().enumerate().take(np) {
-                    let s = body.parity_sign(p, m);
-                    a[0] += sys * s;
-                    a[1] += phi * s;
+                    let mut a = [[ZERO; 5]; 4];
+                    let mut b = [[ZERO; 5]; 4];
+                    a[0][0] = sys;
+                    a[0][1] = pot;
+                    b[0][0] = sys_t;
+                    b[0][1] = pot_t;
                     if want_grad {
-                        for k in 0..3 {
-                            a[2 + k] += g[k] * s;
-                        }
+                        a[0][2..5].copy_from_slice(&g);
+                        b[0][2..5].copy_from_slice(&gt);
                     }
+                    write(i, e, &a);
+                    write(e, i, &b);
                 }
             }
-            if i == e && !(potential_formulation && i >= body.n_body) {
-                // jump term: +1/2 on body rows (fluid side), −1/2 on lid rows (interior
-                // side; the potential formulation's lid rows have none: their diagonal is S)
-                let half = if i < body.n_body { 0.5 } else { -0.5 };
-                for a in acc.iter_mut().take(np) {
-                    a[0] += half;
-                }
+        });
+    } else {
+        (0..ne).into_par_iter().for_each(|e| {
+            crate::iterative::clear_upper_simd_state();
+            for i in 0..ne {
+                write(i, e, &general(i, e));
             }
-            for (p, a) in acc.iter().enumerate().take(np) {
-                for k in 0..nmat {
-                    unsafe { out[p * nmat + k].set(i, e, a[k]) };
-                }
-            }
-        }
-    });
+        });
+    }
     drop(out);
     let mut mats = mats.into_iter();
     let mut system = Vec::with_capacity(np);

@@ -111,9 +111,15 @@ pub fn gmres_block(a: &Mat<C>, b: &Mat<C>, tol: f64, restart: usize, max_iterati
         .collect();
     let mut iterations = 0;
     let mut worst;
+    let mut first = true;
     loop {
-        // residuals r = b − A x (one block product)
-        let ax = par_matmul(a, &x);
+        // residuals r = b − A x (one block product; none for the initial x = 0)
+        let ax = if first {
+            Mat::<C>::zeros(n, nr)
+        } else {
+            par_matmul(a, &x)
+        };
+        first = false;
         let mut cycles: Vec<Cycle> = (0..nr)
             .map(|k| {
                 let r: Vec<C> = (0..n).map(|i| b[(i, k)] - ax[(i, k)]).collect();

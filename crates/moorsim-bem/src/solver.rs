@@ -102,7 +102,7 @@ pub struct SolverSettings {
     /// See `near_field_ratio` (≤ it).
     pub exact_ratio: f64,
     /// Systems with at least this many unknowns (per parity) are solved by
-    /// block GMRES ([`crate::iterative`], relative residual 1e-9), smaller
+    /// block GMRES ([`crate::iterative`], relative residual 1e-7, far below the discretisation error), smaller
     /// ones (and any that GMRES does not converge) by the dense LU.
     pub iterative_min_unknowns: usize,
     /// Compute the fluid velocity on the body (needed for near-field drift).
@@ -814,7 +814,7 @@ pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSol
         };
         let x = {
             let it = (ne >= inf.iterative_min_unknowns)
-                .then(|| crate::iterative::gmres_block(&inf.system[p], &b, 1e-9, 60, 300))
+                .then(|| crate::iterative::gmres_block(&inf.system[p], &b, 1e-7, 60, 300))
                 .filter(|r| r.converged);
             match it {
                 Some(r) => r.x,

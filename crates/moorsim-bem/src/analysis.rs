@@ -163,13 +163,6 @@ pub fn solve_frequency(body: &BemBody, spec: &AnalysisSpec, omega: f64) -> Resul
             if !(h > 0.0 && h.is_finite()) {
                 return Err(Error::invalid("water_depth_m", format!("must be > 0, got {h}")));
             }
-            if spec.far_field_drift || spec.near_field_drift {
-                return Err(Error::invalid(
-                    "water_depth_m",
-                    "mean drift forces are not available yet in finite water depth; \
-                     switch off far_field_drift and near_field_drift or use \"infinite\"",
-                ));
-            }
             let zmin = body
                 .elements
                 .iter()
@@ -374,14 +367,42 @@ pub fn solve_frequency(body: &BemBody, spec: &AnalysisSpec, omega: f64) -> Resul
                 let hd: Vec<C> = (0..KOCHIN_SAMPLES)
                     .map(|t| kd[(t, 6 + ib)] + (0..6).map(|j| iw * xi[j] * kd[(t, j)]).sum::<C>())
                     .collect();
-                let hd_beta = kochin_derivative_deep(body, &sol.sigma[6 + ib], k, beta)
-                    + (0..6)
-                        .map(|j| iw * xi[j] * kochin_derivative_deep(body, &sol.sigma[j], k, beta))
-                        .sum::<C>();
-                let mut f = drift::far_field_deep(&kochin_total[ib], kochin_beta[ib], beta, rho, omega, k);
-                f[5] =
-                    drift::far_field_yaw_deep(&kochin_total[ib], &hd, hd_beta, rho, omega, k, water.g_m_s2);
-                f
+                let hd_beta = match depth {
+                    None => {
+                        kochin_derivative_deep(body, &sol.sigma[6 + ib], k, beta)
+                            + (0..6)
+                                .map(|j| iw * xi[j] * kochin_derivative_deep(body, &sol.sigma[j], k, beta))
+                                .sum::<C>()
+                    }
+                    Some(_) => {
+                        let dh = |s: &[C]| crate::solver::kochin_derivative(body, s, k, depth, beta);
+                        dh(&sol.sigma[6 + ib]) + (0..6).map(|j| iw * xi[j] * dh(&sol.sigma[j])).sum::<C>()
+                    }
+                };
+                match depth {
+                    None => {
+                        let mut f =
+                            drift::far_field_deep(&kochin_total[ib], kochin_beta[ib], beta, rho, omega, k);
+                        f[5] = drift::far_field_yaw_deep(
+                            &kochin_total[ib],
+                            &hd,
+                            hd_beta,
+                            rho,
+                            omega,
+                            k,
+                            water.g_m_s2,
+                        );
+                        f
+                    }
+                    Some(h) => {
+                        // finite depth: docs/theory/bem.md §5b
+                        let c = drift::FarFieldConstants::finite(k, k_inf, h);
+                        let mut f =
+                            drift::far_field(&kochin_total[ib], kochin_beta[ib], beta, rho, omega, g, &c);
+                        f[5] = drift::far_field_yaw(&kochin_total[ib], &hd, hd_beta, rho, omega, g, &c);
+                        f
+                    }
+                }
             })
             .collect()
     });
@@ -399,7 +420,11 @@ pub fn solve_frequency(body: &BemBody, spec: &AnalysisSpec, omega: f64) -> Resul
                         .iter()
                         .enumerate()
                         .map(|(q, &x)| {
-                            let mut p = incident_deep(omega, k, g, beta, x).0 + wl_phi[6 + ib][q];
+                            let incident = match depth {
+                                None => incident_deep(omega, k, g, beta, x).0,
+                                Some(h) => crate::solver::incident_finite(omega, k, h, g, beta, x).0,
+                            };
+                            let mut p = incident + wl_phi[6 + ib][q];
                             for j in 0..6 {
                                 p += C::new(0.0, omega) * rao[ib][j] * wl_phi[j][q];
                             }

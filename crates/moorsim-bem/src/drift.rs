@@ -101,6 +101,116 @@ pub fn energy_residual(h: &[C], h_beta: C, rho: f64, omega: f64, k: f64, g: f64)
     (scattered, interference)
 }
 
+/// Far-field constants of the Kochin function in any depth (docs/theory/bem.md
+/// §5b). With the far field of a source distribution
+/// φ ~ (iκ/2) √(2/(πk₀R)) e^{iπ/4} f(z) e^{−ik₀R} H(θ), f(z) = cosh k₀(z+h)/cosh k₀h
+/// (deep water: κ = K, f = e^{Kz}), the radiated power is ρω c_s ∫|H|² dθ and
+/// the incident–scattered interference power ρg c_i Re H(β), with
+/// c_s = κ² I_z/(4π), c_i = κ I_z, I_z = ∫_{−h}^0 f² dz; the scattered and
+/// interference momentum fluxes are these powers divided by the phase
+/// velocity ω/k₀, and the angular-momentum fluxes these powers divided by ω.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FarFieldConstants {
+    /// Wave number of the radiated waves (K deep, k₀ in depth h), rad/m.
+    pub k_rad_m: f64,
+    /// c_s = κ² I_z/(4π), 1/m (deep water: K/8π).
+    pub scattered: f64,
+    /// c_i = κ I_z, dimensionless (deep water: ½).
+    pub interference: f64,
+}
+
+impl FarFieldConstants {
+    /// Deep water at K = ω²/g.
+    pub fn deep(k_inf_rad_m: f64) -> Self {
+        FarFieldConstants {
+            k_rad_m: k_inf_rad_m,
+            scattered: k_inf_rad_m / (8.0 * PI),
+            interference: 0.5,
+        }
+    }
+
+    /// Depth h: κ = k₀²/((k₀² − K²)h + K) (the coefficient C₀ cosh² k₀h of John's
+    /// series), I_z = (2k₀h + sinh 2k₀h)/(4k₀ cosh² k₀h), both written with
+    /// e^{−2k₀h} so that they do not overflow; they tend to K and 1/(2K) as
+    /// k₀h → ∞ (the deep-water constants).
+    pub fn finite(k0_rad_m: f64, k_inf_rad_m: f64, depth_m: f64) -> Self {
+        let (k, kk, h) = (k0_rad_m, k_inf_rad_m, depth_m);
+        let kappa = k * k / ((k * k - kk * kk) * h + kk);
+        let eh = (-2.0 * k * h).exp();
+        let iz = (8.0 * k * h * eh / ((1.0 + eh) * (1.0 + eh)) + 2.0 * (1.0 - eh) / (1.0 + eh)) / (4.0 * k);
+        FarFieldConstants {
+            k_rad_m: k,
+            scattered: kappa * kappa * iz / (4.0 * PI),
+            interference: kappa * iz,
+        }
+    }
+}
+
+/// Far-field drift in any depth, [F_x, F_y, NaN, NaN, NaN, NaN] per unit
+/// amplitude² (the yaw moment from [`far_field_yaw`]):
+/// F = −ρk c_s ∫|H|² (cos θ, sin θ) dθ − (ρgk c_i/ω) Re H(β) (cos β, sin β)
+/// (docs/theory/bem.md §5b; equals [`far_field_deep`] with the deep constants).
+pub fn far_field(
+    h: &[C],
+    h_beta: C,
+    beta_rad: f64,
+    rho: f64,
+    omega: f64,
+    g: f64,
+    c: &FarFieldConstants,
+) -> [f64; 6] {
+    let n = h.len();
+    let dth = 2.0 * PI / n as f64;
+    let (mut sx, mut sy) = (0.0, 0.0);
+    for (i, v) in h.iter().enumerate() {
+        let t = i as f64 * dth;
+        let m = v.norm_sqr();
+        sx += m * t.cos();
+        sy += m * t.sin();
+    }
+    let k = c.k_rad_m;
+    let scat = rho * k * c.scattered * dth;
+    let int = rho * g * k * c.interference / omega * h_beta.re;
+    let (sb, cb) = beta_rad.sin_cos();
+    [
+        -scat * sx - int * cb,
+        -scat * sy - int * sb,
+        f64::NAN,
+        f64::NAN,
+        f64::NAN,
+        f64::NAN,
+    ]
+}
+
+/// Far-field mean yaw moment in any depth:
+/// M_z = ρ c_s Im ∫ H′H* dθ + (ρg c_i/ω) Im H′(β) (equals [`far_field_yaw_deep`]
+/// with the deep constants).
+pub fn far_field_yaw(
+    h: &[C],
+    h_prime: &[C],
+    h_prime_beta: C,
+    rho: f64,
+    omega: f64,
+    g: f64,
+    c: &FarFieldConstants,
+) -> f64 {
+    let n = h.len();
+    let s: f64 = h.iter().zip(h_prime).map(|(a, d)| (d * a.conj()).im).sum::<f64>() * 2.0 * PI / n as f64;
+    rho * c.scattered * s + rho * g * c.interference / omega * h_prime_beta.im
+}
+
+/// The optical-theorem terms in any depth: (radiated power ρω c_s ∫|H|²,
+/// interference power ρg c_i Re H(β)); their sum is zero for a body that
+/// absorbs no energy.
+pub fn energy_balance(h: &[C], h_beta: C, rho: f64, omega: f64, g: f64, c: &FarFieldConstants) -> (f64, f64) {
+    let n = h.len();
+    let s: f64 = h.iter().map(|v| v.norm_sqr()).sum::<f64>() * 2.0 * PI / n as f64;
+    (
+        rho * omega * c.scattered * s,
+        rho * g * c.interference * h_beta.re,
+    )
+}
+
 /// Waterline segments of the full body: (element index, midpoint, length).
 pub fn waterline_segments(body: &BemBody) -> Vec<(usize, [f64; 3], f64)> {
     let mut size: f64 = 0.0;
@@ -215,4 +325,34 @@ pub fn near_field(
         f[3 + c] += r_m[c];
     }
     Ok(f)
+}
+
+#[cfg(test)]
+mod finite_depth_tests {
+    use super::*;
+
+    /// The finite-depth far-field constants tend to the deep-water ones as
+    /// k₀h → ∞ (relative difference ~ 4k₀h e^{−2k₀h}); in any depth, with
+    /// K = k₀ tanh k₀h, κ = 2k₀ cosh² k₀h/(2k₀h + sinh 2k₀h) = 1/(2 I_z), so
+    /// c_i = κ I_z = ½ and c_s = κ/(8π) (docs/theory/bem.md §5b).
+    #[test]
+    fn finite_depth_constants() {
+        let kk = 0.7;
+        for h in [20.0, 60.0] {
+            let k0 = crate::green::finite::k0_rad_m(kk, h);
+            let f = FarFieldConstants::finite(k0, kk, h);
+            let d = FarFieldConstants::deep(kk);
+            let tol = 8.0 * k0 * h * (-2.0 * k0 * h).exp() + 1e-14;
+            assert!((f.scattered - d.scattered).abs() <= tol * d.scattered, "h {h}");
+            assert!((f.interference - d.interference).abs() <= tol * d.interference, "h {h}");
+            assert!((f.k_rad_m - d.k_rad_m).abs() <= tol * kk);
+        }
+        for (kk, h) in [(0.1, 3.0), (1.0, 0.5), (2.0, 2.0)] {
+            let k0 = crate::green::finite::k0_rad_m(kk, h);
+            let f = FarFieldConstants::finite(k0, kk, h);
+            let kappa = 2.0 * k0 * (k0 * h).cosh().powi(2) / (2.0 * k0 * h + (2.0 * k0 * h).sinh());
+            assert!((f.interference - 0.5).abs() < 1e-12, "{}", f.interference);
+            assert!((f.scattered - kappa / (8.0 * PI)).abs() < 1e-12 * kappa, "{}", f.scattered);
+        }
+    }
 }

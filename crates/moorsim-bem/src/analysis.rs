@@ -104,22 +104,139 @@ fn force_integral(body: &BemBody, phi: &[C]) -> [C; 6] {
     f
 }
 
-/// Added mass at ω → 0 or ω → ∞ (a real matrix), infinite depth only (in
-/// finite depth both limits need the infinite image series between bed and
-/// free surface, not implemented: an error).
+/// Added mass at ω → 0 or ω → ∞ (a real matrix), `fs` =
+/// [`FreeSurface::ZeroFrequency`] or [`FreeSurface::InfiniteFrequency`].
+///
+/// In water of depth h (docs/theory/bem.md §1c) the limits are solved with
+/// the bed images ([`FreeSurface::FiniteDepthZeroFrequency`],
+/// [`FreeSurface::FiniteDepthInfiniteFrequency`]). ω → ∞ is regular. ω → 0
+/// is not, for modes whose normal velocity has a net flux
+/// Q_j = ∫∫ n_j dS ≠ 0 (heave: Q₃ = −A_w; roll and pitch when the waterplane's
+/// first moments about the origin are not zero): their potential far away is
+/// a horizontal line source (Q_j/2πh) ln R, whose constant is fixed only by
+/// the matching to the long wave at R ~ 1/k₀, so that
+///
+/// ```text
+/// A_kj(ω) = A_kj^(0) + (ρ Q_j Q_k / 2πh) ln(1/(2k₀h)) + o(1)    (k₀h → 0)
+/// ```
+///
+/// grows without bound: those entries (Q_j Q_k ≠ 0) are returned as NaN
+/// ("not defined"); [`zero_frequency_finite_part`] returns all entries of
+/// A^(0) and the log coefficient.
 pub fn limit_added_mass(
     body: &BemBody,
     water: &Water,
     fs: FreeSurface,
     settings: &SolverSettings,
 ) -> Result<Matrix6> {
-    if let WaterDepth::Finite(_) = water.depth {
+    match (water.depth, fs) {
+        (WaterDepth::Finite(_), FreeSurface::ZeroFrequency) => {
+            let (mut a, coefficient) = zero_frequency_finite_part(body, water, settings)?;
+            for k in 0..6 {
+                for j in 0..6 {
+                    if coefficient[k][j] != 0.0 {
+                        a[k][j] = f64::NAN;
+                    }
+                }
+            }
+            Ok(a)
+        }
+        (WaterDepth::Finite(h), FreeSurface::InfiniteFrequency) => {
+            check_depth(body, h)?;
+            Ok(limit_solve(
+                body,
+                water,
+                FreeSurface::FiniteDepthInfiniteFrequency { depth_m: h },
+                settings,
+            )?
+            .0)
+        }
+        _ => Ok(limit_solve(body, water, fs, settings)?.0),
+    }
+}
+
+/// Finite depth, ω → 0: (A^(0), C) with A^(0) the added mass of the rigid
+/// free surface and bed problem with the n = 0 mode taken as
+/// −(2/h)[ln(R/4h) + γ] (the constant of the regularised image series), and
+/// C_kj = ρ Q_k S_j/(2πh) (S_j = ∫σ_j dS of the solution, the discrete value of
+/// Q_j: 2.6 % above it on the 384-panel hemisphere), so that A(ω) ≈ A^(0) + C ln(1/(2k₀h)) for
+/// k₀h → 0 (docs/theory/bem.md §1c; the propagating mode of John's series,
+/// −(π/h) Y₀(k₀R) → −(2/h)[ln(k₀R/2) + γ], differs from that n = 0 mode by
+/// −(2/h) ln(2k₀h)). Entries with C_kj = 0 (|Q_j Q_k| below 1e-9 of its
+/// scale) are the zero-frequency limit itself.
+pub fn zero_frequency_finite_part(
+    body: &BemBody,
+    water: &Water,
+    settings: &SolverSettings,
+) -> Result<(Matrix6, Matrix6)> {
+    let h = match water.depth {
+        WaterDepth::Finite(h) => h,
+        WaterDepth::Infinite => {
+            return Err(Error::invalid(
+                "water_depth_m",
+                "the finite part of the zero-frequency added mass is a finite-depth quantity",
+            ));
+        }
+    };
+    check_depth(body, h)?;
+    let (a, strength) = limit_solve(
+        body,
+        water,
+        FreeSurface::FiniteDepthZeroFrequency { depth_m: h },
+        settings,
+    )?;
+    // net fluxes Q_j = ∫∫ n_j dS over the wetted surface
+    let mut q = [0.0; 6];
+    let mut area = 0.0;
+    for j in body.body_indices() {
+        let el = &body.elements[j];
+        area += el.flat.area;
+        for (m, qm) in q.iter_mut().enumerate() {
+            *qm += el.generalised_normal[m] * el.flat.area;
+        }
+    }
+    let l = area.sqrt().max(1e-300);
+    let scale = |m: usize| if m < 3 { l * l } else { l * l * l };
+    let mut c = [[0.0; 6]; 6];
+    for k in 0..6 {
+        for j in 0..6 {
+            let qq = q[j] * q[k];
+            if qq.abs() > 1e-9 * scale(j) * scale(k) {
+                // the far field of mode j is (S_j/2πh) ln R with S_j = ∫σ_j dS
+                // (→ Q_j with mesh refinement; the discrete value keeps the
+                // asymptote consistent with the discrete A(ω))
+                c[k][j] = water.rho_kg_m3 * q[k] * strength[j] / (2.0 * PI * h);
+            }
+        }
+    }
+    Ok((a, c))
+}
+
+fn check_depth(body: &BemBody, h: f64) -> Result<()> {
+    if !(h > 0.0 && h.is_finite()) {
+        return Err(Error::invalid("water_depth_m", format!("must be > 0, got {h}")));
+    }
+    let zmin = body
+        .elements
+        .iter()
+        .map(|e| e.flat.centroid[2])
+        .fold(0.0, f64::min);
+    if zmin < -h {
         return Err(Error::invalid(
-            "limits",
-            "the zero- and infinite-frequency added masses are not available in finite water depth yet; \
-             switch the limits off",
+            "water_depth_m",
+            format!("the mesh reaches z = {zmin} m, below the sea bed at z = −{h} m"),
         ));
     }
+    Ok(())
+}
+
+/// The limit added mass and the total source strength ∫σ_j dS of each mode.
+fn limit_solve(
+    body: &BemBody,
+    water: &Water,
+    fs: FreeSurface,
+    settings: &SolverSettings,
+) -> Result<(Matrix6, [f64; 6])> {
     let mut s = *settings;
     s.velocities = false;
     let inf = assemble(body, fs, &s);
@@ -132,7 +249,12 @@ pub fn limit_added_mass(
             a[k][j] = -water.rho_kg_m3 * f[k].re;
         }
     }
-    Ok(a)
+    let strength = std::array::from_fn(|j| {
+        body.body_indices()
+            .map(|e| sol.sigma[j][e].re * body.elements[e].flat.area)
+            .sum()
+    });
+    Ok((a, strength))
 }
 
 fn radiation_rhs(body: &BemBody) -> Vec<Vec<C>> {
@@ -566,7 +688,9 @@ pub fn run(
     db.external_stiffness = spec.external_stiffness;
     db.added_mass = results.iter().map(|r| r.added_mass).collect();
     db.radiation_damping = results.iter().map(|r| r.damping).collect();
-    db.added_mass_zero_frequency = a0;
+    // finite depth: the heave (and waterplane-moment) entries of A(0) are not
+    // defined (NaN, limit_added_mass); hydrodb.json holds finite numbers only
+    db.added_mass_zero_frequency = a0.filter(|a| a.iter().flatten().all(|v| v.is_finite()));
     db.added_mass_infinite_frequency = ainf;
     let table = |f: &dyn Fn(&FrequencyResult, usize) -> [C; 6]| {
         let mut t = HeadingFrequencyTable::zeros(nb, nw);

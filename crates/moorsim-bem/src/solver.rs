@@ -71,14 +71,32 @@ pub enum FreeSurface {
         wave_number_rad_m: f64,
         depth_m: f64,
     },
+    /// ω → 0 in water of depth h: ∂φ/∂z = 0 on z = 0 and on the bed,
+    /// G = 1/r + 1/r′ + 1/r₂ + the rest of the image series
+    /// ([`crate::green::finite::limit_part`], regularised: the n = 0 mode is
+    /// −(2/h) ln(R/4h) − 2γ/h, see `analysis::limit_added_mass`).
+    FiniteDepthZeroFrequency { depth_m: f64 },
+    /// ω → ∞ in water of depth h: φ = 0 on z = 0, ∂φ/∂z = 0 on the bed,
+    /// G = 1/r − 1/r′ + 1/r₂ + the rest of the image series.
+    FiniteDepthInfiniteFrequency { depth_m: f64 },
 }
 
 impl FreeSurface {
-    /// The depth of the bed for [`FreeSurface::Finite`].
+    /// The depth of the bed in finite depth.
     pub fn depth_m(self) -> Option<f64> {
         match self {
-            FreeSurface::Finite { depth_m, .. } => Some(depth_m),
+            FreeSurface::Finite { depth_m, .. }
+            | FreeSurface::FiniteDepthZeroFrequency { depth_m }
+            | FreeSurface::FiniteDepthInfiniteFrequency { depth_m } => Some(depth_m),
             _ => None,
+        }
+    }
+
+    /// Sign of the free-surface image 1/r′: −1 where φ = 0 on z = 0 (ω → ∞).
+    fn image_sign(self) -> f64 {
+        match self {
+            FreeSurface::InfiniteFrequency | FreeSurface::FiniteDepthInfiniteFrequency { .. } => -1.0,
+            _ => 1.0,
         }
     }
 }
@@ -156,11 +174,7 @@ fn kernel(
     let (phi_i, mut g_i) = rankine_tiered(p, gauss, xi, ri, false, exact, near);
     let wave_points = settings.wave_quadrature_points;
     g_i[2] = -g_i[2];
-    let sign = if fs == FreeSurface::InfiniteFrequency {
-        -1.0
-    } else {
-        1.0
-    };
+    let sign = fs.image_sign();
     let f = -1.0 / (4.0 * PI);
     // bed image 1/r₂ (field point reflected in z = −h)
     let (phi_b, g_b) = match fs.depth_m() {
@@ -236,6 +250,37 @@ fn kernel(
             add(c, p.area);
         }
     }
+    let limit = match fs {
+        FreeSurface::FiniteDepthZeroFrequency { depth_m } => {
+            Some((crate::green::finite::DepthLimit::ZeroFrequency, depth_m))
+        }
+        FreeSurface::FiniteDepthInfiniteFrequency { depth_m } => {
+            Some((crate::green::finite::DepthLimit::InfiniteFrequency, depth_m))
+        }
+        _ => None,
+    };
+    if let Some((which, depth_m)) = limit {
+        // the rest of the image series between bed and surface (real)
+        let mut add = |q: [f64; 3], weight: f64| {
+            let dq = sub(x, q);
+            let rh = (dq[0] * dq[0] + dq[1] * dq[1]).sqrt();
+            let w = crate::green::finite::limit_part(which, depth_m, rh, x[2], q[2]);
+            let s = f * weight;
+            phi += C::new(w[0] * s, 0.0);
+            if rh > 0.0 {
+                grad[0] += C::new(w[1] * s * dq[0] / rh, 0.0);
+                grad[1] += C::new(w[1] * s * dq[1] / rh, 0.0);
+            }
+            grad[2] += C::new(w[2] * s, 0.0);
+        };
+        if wave_points > 1 && (ri < near || norm(sub([x[0], x[1], -2.0 * depth_m - x[2]], c)) < near) {
+            for &(q, w) in gauss {
+                add(q, w);
+            }
+        } else {
+            add(c, p.area);
+        }
+    }
     (phi_rankine, phi, grad)
 }
 
@@ -287,11 +332,7 @@ fn rankine_average(
     fs: FreeSurface,
     settings: &SolverSettings,
 ) -> f64 {
-    let sign = if fs == FreeSurface::InfiniteFrequency {
-        -1.0
-    } else {
-        1.0
-    };
+    let sign = fs.image_sign();
     let near = settings.near_field_ratio * src.radius;
     let exact = settings.exact_ratio * src.radius;
     let mut mean = 0.0;

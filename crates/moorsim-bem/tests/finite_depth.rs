@@ -136,8 +136,8 @@ fn hemisphere_heave_deep_limit() {
     assert!((fin.damping_far_field[2][2] - bf).abs() < 0.04 * bf);
 }
 
-/// Bad input in finite depth: a mesh below the bed, limits requested — clear
-/// errors naming the key, no panic.
+/// Bad input in finite depth: a mesh below the bed (frequency and limits) —
+/// clear errors naming the key, no panic.
 #[test]
 fn finite_depth_errors() {
     let half = vertical_cylinder(1.0, 3.0, 8, 1, 2, true, true).expect("mesh");
@@ -146,12 +146,14 @@ fn finite_depth_errors() {
     let too_shallow = solve_frequency(&body, &spec(WaterDepth::Finite(2.0), omega, 0.0, 0.0), omega);
     let msg = too_shallow.expect_err("mesh below the bed").to_string();
     assert!(msg.contains("water_depth_m") && msg.contains("sea bed"), "{msg}");
-    let water = spec(WaterDepth::Finite(3.0), omega, 0.0, 0.0).water;
-    let lim = moorsim_bem::analysis::limit_added_mass(
-        &body,
-        &water,
+    // the limits check the depth too
+    let water = spec(WaterDepth::Finite(2.0), omega, 0.0, 0.0).water;
+    for fs in [
         moorsim_bem::FreeSurface::ZeroFrequency,
-        &SolverSettings::default(),
-    );
-    assert!(lim.expect_err("limits").to_string().contains("limits"));
+        moorsim_bem::FreeSurface::InfiniteFrequency,
+    ] {
+        let lim = moorsim_bem::analysis::limit_added_mass(&body, &water, fs, &SolverSettings::default());
+        let msg = lim.expect_err("mesh below the bed").to_string();
+        assert!(msg.contains("water_depth_m") && msg.contains("sea bed"), "{msg}");
+    }
 }

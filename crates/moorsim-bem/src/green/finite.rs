@@ -42,8 +42,10 @@
 //!   e^{−kh} (it has no free-surface singularity), so it is integrated by
 //!   8-point Gauss–Legendre on intervals of width ≤ 1/h up to k = 36/h (or
 //!   1.5 k₀), with the poles at K and k₀ as interval ends and subtracted
-//!   analytically: ⨍₀^L c/(k−p) dk = c ln((L−p)/p). For k₀h > 60 the poles'
-//!   contribution is below e^{−100} and they are ignored.
+//!   analytically: ⨍₀^L c/(k−p) dk = c ln((L−p)/p); for k₀h < 1 the
+//!   intervals from k₀ to 1/h are graded geometrically (ends 2k₀, 4k₀, …)
+//!   because the denominator's second root −k₀ is then close to them. For
+//!   k₀h > 60 the poles' contribution is below e^{−100} and they are ignored.
 //!
 //! Accuracy: < 1e-6 relative against a brute-force adaptive quadrature of
 //! the defining integral (see the tests).
@@ -271,6 +273,14 @@ pub fn remainder(kk: f64, h: f64, r: f64, z: f64, zeta: f64) -> [C; 4] {
     if poles {
         breaks.push(kk);
         breaks.push(k0);
+        // in shallow water (k₀h ≪ 1) the denominator's other root −k₀ is a
+        // pole of the integrand at distance ~k₀ from the interval ends: grade
+        // the intervals geometrically from k₀ up to 1/h
+        let mut b = 2.0 * k0;
+        while b < 1.0 / h {
+            breaks.push(b);
+            b *= 2.0;
+        }
     }
     breaks.sort_by(f64::total_cmp);
     let rule = gauss8();
@@ -310,6 +320,194 @@ pub fn remainder(kk: f64, h: f64, r: f64, z: f64, zeta: f64) -> [C; 4] {
         }
     }
     std::array::from_fn(|i| C::new(acc[i], -PI * (a0[i] - ak[i])))
+}
+
+// ---------------------------------------------------------------------------
+// ω → ∞ and ω → 0 in depth h (docs/theory/bem.md §1c)
+// ---------------------------------------------------------------------------
+
+/// Euler's constant γ.
+const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
+
+/// Horizontal distance (in depths) from which the limit Green functions use
+/// the eigenfunction (mode) expansions instead of the image series.
+pub const LIMIT_MODES_MIN_R_OVER_H: f64 = 0.5;
+
+/// Which limit of the free-surface condition: φ = 0 on z = 0 (ω → ∞) or
+/// ∂φ/∂z = 0 on z = 0 (ω → 0), with ∂φ/∂z = 0 on the bed z = −h in both.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DepthLimit {
+    /// ω → ∞: G∞ = Σ_m (−1)^m [1/D(z−ζ−2mh) − 1/D(z+ζ−2mh)], D(u) = √(R²+u²).
+    InfiniteFrequency,
+    /// ω → 0: G₀ = Σ_m [1/D(z−ζ−2mh) + 1/D(z+ζ−2mh)] − Σ_{m≠0} 1/(|m|h) (the
+    /// divergent constant removed; see [`limit_modes`] for the constant).
+    ZeroFrequency,
+}
+
+/// (1/D, ∂R, ∂u) of 1/D(u) = 1/√(R² + u²).
+#[inline]
+fn inv_d(r: f64, u: f64) -> [f64; 3] {
+    let d = (r * r + u * u).sqrt();
+    let d3 = d * d * d;
+    [1.0 / d, -r / d3, -u / d3]
+}
+
+/// The limit Green function by its image series (value, ∂R, ∂z, ∂ζ), without
+/// the terms the solver integrates over the panels: 1/r ∓ 1/r′ + 1/r₂ (upper
+/// sign ω → ∞). ω → ∞: symmetric partial sums |m| ≤ M alternate in sign; the
+/// last 7 (M = 24…30) are averaged 6 times (repeated averaging, error
+/// O(M^{−8})). ω → 0: the pairs ±m decay like m^{−3}; the tail |m| > M = 48
+/// is the integral of the pair sum from M + ½ (midpoint rule, error O(M^{−4}):
+/// < 1e-8 relative for R ≤ h/2, |z ± ζ| ≤ 2h, in the tests):
+/// (1/h)[ln 4h + ln(M+½) − ½ ln(u₁+s₁) − ½ ln(u₂+s₂)] per lattice offset c,
+/// u₁,₂ = 2(M+½)h ∓ c, s = √(u² + R²).
+pub fn limit_images(which: DepthLimit, h: f64, r: f64, z: f64, zeta: f64) -> [f64; 4] {
+    let cm = z - zeta;
+    let cp = z + zeta;
+    // term of offset u with ∂u/∂z = 1, ∂u/∂ζ = s_zeta, weight w
+    let add = |acc: &mut [f64; 4], u: f64, s_zeta: f64, w: f64| {
+        let t = inv_d(r, u);
+        acc[0] += w * t[0];
+        acc[1] += w * t[1];
+        acc[2] += w * t[2];
+        acc[3] += w * t[2] * s_zeta;
+    };
+    match which {
+        DepthLimit::InfiniteFrequency => {
+            const M0: i32 = 24;
+            const LEVELS: usize = 6;
+            let mut acc = [0.0; 4];
+            // m = 0 and m = −1 (second lattice) are the Rankine terms of the solver
+            add(&mut acc, cm - 2.0 * h, -1.0, -1.0); // m = 1, first lattice
+            add(&mut acc, cm + 2.0 * h, -1.0, -1.0); // m = −1, first lattice
+            add(&mut acc, cp - 2.0 * h, 1.0, 1.0); // m = 1, second lattice (−(−1)^m)
+            for m in 2..=M0 {
+                let sgn = if m % 2 == 0 { 1.0 } else { -1.0 };
+                let mh = 2.0 * h * m as f64;
+                add(&mut acc, cm - mh, -1.0, sgn);
+                add(&mut acc, cm + mh, -1.0, sgn);
+                add(&mut acc, cp - mh, 1.0, -sgn);
+                add(&mut acc, cp + mh, 1.0, -sgn);
+            }
+            // m = −M0 … −2 of the second lattice are at cp + 2mh with m ≥ 2 above;
+            // the m = −1 second-lattice term is the bed image (not included).
+            let mut partial = vec![acc];
+            for m in M0 + 1..=M0 + LEVELS as i32 {
+                let sgn = if m % 2 == 0 { 1.0 } else { -1.0 };
+                let mh = 2.0 * h * m as f64;
+                add(&mut acc, cm - mh, -1.0, sgn);
+                add(&mut acc, cm + mh, -1.0, sgn);
+                add(&mut acc, cp - mh, 1.0, -sgn);
+                add(&mut acc, cp + mh, 1.0, -sgn);
+                partial.push(acc);
+            }
+            while partial.len() > 1 {
+                partial = partial
+                    .windows(2)
+                    .map(|w| std::array::from_fn(|i| 0.5 * (w[0][i] + w[1][i])))
+                    .collect();
+            }
+            partial[0]
+        }
+        DepthLimit::ZeroFrequency => {
+            const M: i32 = 48;
+            let mut acc = [0.0; 4];
+            for m in 1..=M {
+                let mh = 2.0 * h * m as f64;
+                add(&mut acc, cm - mh, -1.0, 1.0);
+                add(&mut acc, cm + mh, -1.0, 1.0);
+                add(&mut acc, cp - mh, 1.0, 1.0);
+                if m >= 2 {
+                    add(&mut acc, cp + mh, 1.0, 1.0);
+                }
+                acc[0] -= 2.0 / (m as f64 * h);
+            }
+            // tail |m| > M of both lattices
+            let t = M as f64 + 0.5;
+            for (c, s_zeta) in [(cm, -1.0), (cp, 1.0)] {
+                let u1 = 2.0 * t * h - c;
+                let u2 = 2.0 * t * h + c;
+                let s1 = (u1 * u1 + r * r).sqrt();
+                let s2 = (u2 * u2 + r * r).sqrt();
+                acc[0] += ((4.0 * h).ln() + t.ln() - 0.5 * (u1 + s1).ln() - 0.5 * (u2 + s2).ln()) / h;
+                acc[1] += -0.5 / h * (r / s1 / (u1 + s1) + r / s2 / (u2 + s2));
+                let dc = 0.5 / h * (1.0 / s1 - 1.0 / s2);
+                acc[2] += dc;
+                acc[3] += dc * s_zeta;
+            }
+            acc
+        }
+    }
+}
+
+/// The full limit Green function by its eigenfunction expansion, R > 0
+/// (value, ∂R, ∂z, ∂ζ):
+///
+/// ```text
+/// ω → ∞: G∞ = (4/h) Σ_{n≥0} cos μₙ(z+h) cos μₙ(ζ+h) K₀(μₙR),   μₙ = (n+½)π/h,
+/// ω → 0: G₀ = −(2/h)[ln(R/4h) + γ] + (4/h) Σ_{n≥1} cos νₙ(z+h) cos νₙ(ζ+h) K₀(νₙR),  νₙ = nπ/h
+/// ```
+///
+/// (the layer's modes with φ = 0 resp. ∂φ/∂z = 0 on z = 0 and ∂φ/∂z = 0 on
+/// z = −h, normalised so that the singularity is 1/r; the constant of G₀ is
+/// the one of the regularised image sum of [`limit_images`], by Poisson
+/// summation of Σ_m 1/√(R² + (c − 2mh)²)). Terms until the argument exceeds 45.
+pub fn limit_modes(which: DepthLimit, h: f64, r: f64, z: f64, zeta: f64) -> [f64; 4] {
+    let mut out = [0.0; 4];
+    let (first, offset) = match which {
+        DepthLimit::InfiniteFrequency => (0usize, 0.5),
+        DepthLimit::ZeroFrequency => {
+            out[0] = -2.0 / h * ((r / (4.0 * h)).ln() + EULER_GAMMA);
+            out[1] = -2.0 / (h * r);
+            (1usize, 0.0)
+        }
+    };
+    for n in first.. {
+        let mu = (n as f64 + offset) * PI / h;
+        let x = mu * r;
+        if x > 45.0 {
+            break;
+        }
+        let (k0, k1) = bessel_k0_k1(x);
+        let (sa, ca) = (mu * (z + h)).sin_cos();
+        let (sb, cb) = (mu * (zeta + h)).sin_cos();
+        let f = 4.0 / h;
+        out[0] += f * ca * cb * k0;
+        out[1] -= f * ca * cb * mu * k1;
+        out[2] -= f * mu * sa * cb * k0;
+        out[3] -= f * mu * ca * sb * k0;
+    }
+    out
+}
+
+/// The limit Green function minus the Rankine terms the solver integrates
+/// exactly, 1/r ∓ 1/r′ + 1/r₂ (upper sign ω → ∞; r′ the free-surface image,
+/// r₂ the bed image, offset z + ζ + 2h): [value, ∂R, ∂z, ∂ζ] for depth h,
+/// horizontal distance `r_m`, field depth `z_m`, source depth `zeta_m` (both
+/// clamped to [−h, 0]). Image series for R < h/2, modes beyond.
+pub fn limit_part(which: DepthLimit, depth_m: f64, r_m: f64, z_m: f64, zeta_m: f64) -> [f64; 4] {
+    let h = depth_m;
+    let (z, zeta) = (z_m.clamp(-h, 0.0), zeta_m.clamp(-h, 0.0));
+    if r_m < LIMIT_MODES_MIN_R_OVER_H * h {
+        return limit_images(which, h, r_m, z, zeta);
+    }
+    let mut g = limit_modes(which, h, r_m, z, zeta);
+    let s = match which {
+        DepthLimit::InfiniteFrequency => -1.0,
+        DepthLimit::ZeroFrequency => 1.0,
+    };
+    for (u, s_zeta, w) in [
+        (z - zeta, -1.0, 1.0),
+        (z + zeta, 1.0, s),
+        (z + zeta + 2.0 * h, 1.0, 1.0),
+    ] {
+        let t = inv_d(r_m, u);
+        g[0] -= w * t[0];
+        g[1] -= w * t[1];
+        g[2] -= w * t[2];
+        g[3] -= w * t[2] * s_zeta;
+    }
+    g
 }
 
 #[cfg(test)]
@@ -421,7 +619,7 @@ mod tests {
     fn against_brute_force() {
         let h = 1.0;
         let mut worst: f64 = 0.0;
-        for &kh in &[0.1, 0.5, 1.0, 2.0, 4.0] {
+        for &kh in &[1e-4, 1e-2, 0.1, 0.5, 1.0, 2.0, 4.0] {
             for &rh in &[0.0, 0.05, 0.3, 1.0, 1.9, 2.1, 3.5] {
                 for &(z, zeta) in &[(-0.1, -0.1), (-0.5, -0.3), (-0.95, -0.9), (-0.2, -1.0)] {
                     let b = brute(kh / h, h, rh * h, z * h, zeta * h);
@@ -451,7 +649,7 @@ mod tests {
     #[test]
     fn branches_agree() {
         let h = 2.0;
-        for &kh in &[0.2, 1.5, 6.0] {
+        for &kh in &[1e-4, 1e-3, 0.01, 0.2, 1.5, 6.0] {
             for &rh in &[1.2, 2.0, 3.0] {
                 let (z, zeta) = (-0.4 * h, -0.7 * h);
                 let kk = kh / h;
@@ -504,6 +702,100 @@ mod tests {
                     d.dg_dv
                 );
                 assert!((f.dg_dr - d.dg_dr).norm() < 2.0 / h);
+            }
+        }
+    }
+
+    /// The two representations of each limit Green function (image series
+    /// with the Rankine terms added back, eigenfunction expansion) agree, and
+    /// the boundary conditions hold: G∞ = 0 on z = 0, ∂G/∂z = 0 on z = −h.
+    #[test]
+    fn limit_green_functions() {
+        let h = 2.0;
+        let mut worst: f64 = 0.0;
+        for which in [DepthLimit::InfiniteFrequency, DepthLimit::ZeroFrequency] {
+            let s = if which == DepthLimit::InfiniteFrequency {
+                -1.0
+            } else {
+                1.0
+            };
+            // the image series is used below R = h/2; 0.8h checks the overlap
+            for &rh in &[0.05, 0.3, 0.5, 0.8] {
+                for &(z, zeta) in &[(-0.1, -0.3), (-1.0, -1.9), (-1.9, -0.05), (-0.6, -0.6)] {
+                    let r = rh * h;
+                    let mut im = limit_images(which, h, r, z, zeta);
+                    for (u, sz, w) in [
+                        (z - zeta, -1.0, 1.0),
+                        (z + zeta, 1.0, s),
+                        (z + zeta + 2.0 * h, 1.0, 1.0),
+                    ] {
+                        let t = inv_d(r, u);
+                        im[0] += w * t[0];
+                        im[1] += w * t[1];
+                        im[2] += w * t[2];
+                        im[3] += w * t[2] * sz;
+                    }
+                    let mo = limit_modes(which, h, r, z, zeta);
+                    for i in 0..4 {
+                        let e = (im[i] - mo[i]).abs() / mo[0].abs().max(1.0 / h);
+                        worst = worst.max(e);
+                        assert!(
+                            e < 1e-8,
+                            "{which:?} R/h={rh} z={z} ζ={zeta} comp {i}: {} vs {}",
+                            im[i],
+                            mo[i]
+                        );
+                    }
+                }
+            }
+        }
+        eprintln!("limit Green functions: images vs modes worst {worst:.2e}");
+        for &r in &[0.1, 1.0, 3.0] {
+            let top = limit_part(DepthLimit::InfiniteFrequency, h, r, 0.0, -0.7);
+            let t = inv_d(r, -0.7); // 1/r − 1/r′ = 0 on z = 0; bed image 1/r₂ at offset 2h − 0.7
+            let b = inv_d(r, 2.0 * h - 0.7);
+            assert!(
+                (top[0] + b[0] + t[0] - t[0]).abs() < 1e-9,
+                "G∞(z=0) = {}",
+                top[0] + b[0]
+            );
+            for which in [DepthLimit::InfiniteFrequency, DepthLimit::ZeroFrequency] {
+                let s = if which == DepthLimit::InfiniteFrequency {
+                    -1.0
+                } else {
+                    1.0
+                };
+                let (z, zeta) = (-h, -0.4);
+                let mut g = limit_part(which, h, r, z, zeta);
+                for (u, w) in [(z - zeta, 1.0), (z + zeta, s), (z + zeta + 2.0 * h, 1.0)] {
+                    g[2] += w * inv_d(r, u)[2];
+                }
+                assert!(g[2].abs() < 1e-8, "{which:?} ∂G/∂z on the bed = {}", g[2]);
+            }
+        }
+    }
+
+    /// Near the body (R ≪ 1/k₀) the finite-frequency G tends to the
+    /// zero-frequency one plus the constant −(2/h) ln(2k₀h) (the propagating
+    /// mode −(π/h)Y₀(k₀R) against the n = 0 mode −(2/h)[ln(R/4h) + γ]); the
+    /// remainder is O(Kh).
+    #[test]
+    fn zero_frequency_limit_of_g() {
+        let h = 2.0;
+        for &kh in &[1e-3, 1e-5] {
+            let kk = kh / h;
+            let k0 = k0_rad_m(kk, h);
+            for &(rh, z, zeta) in &[
+                (0.01, -0.1, -0.2),
+                (0.1, -0.5, -0.9),
+                (0.3, -1.0, -0.1),
+                (0.8, -0.2, -0.2),
+            ] {
+                let w = wave_part(kk, h, rh * h, z, zeta);
+                let l = limit_part(DepthLimit::ZeroFrequency, h, rh * h, z, zeta);
+                let expected = -2.0 / h * (2.0 * k0 * h).ln();
+                // the O(Kh) remainder: 3e-3 at Kh = 1e-3, 4e-5 at Kh = 1e-5
+                assert!((w.g.re - l[0] - expected).abs() < 10.0 * kh, "Kh {kh} R/h {rh}");
             }
         }
     }

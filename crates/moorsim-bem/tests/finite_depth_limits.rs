@@ -229,3 +229,33 @@ fn hemisphere_zero_frequency_log_law() {
         "the log law is approached: {errors:?}"
     );
 }
+
+/// Bottom-mounted vertical cylinder (a = 1 m, h = 3 m, no bottom panels): at
+/// ω → 0 the free surface and the bed are rigid, so the surge flow is the
+/// 2-D flow past a circle and A11(0) = ρπa²h exactly (the image series
+/// between bed and surface makes the cylinder infinitely long). Mesh
+/// convergence: +3.6 % on 32 panels around, the value below on 64.
+#[test]
+fn bottom_mounted_cylinder_zero_frequency_surge_is_two_dimensional() {
+    let (a, h) = (1.0, 3.0);
+    let reference = RHO * PI * a * a * h;
+    for (n, tol) in [(32, 0.05), (64, 0.025)] {
+        let half = moorsim_mesh::generators::vertical_cylinder(a, h, n, 1, 10, true, true).expect("mesh");
+        let body = BemBody::new(&quarter(&half), None).expect("body");
+        let a0 = limit_added_mass(
+            &body,
+            &water(WaterDepth::Finite(h)),
+            FreeSurface::ZeroFrequency,
+            &settings(),
+        )
+        .expect("limit");
+        let e = (a0[0][0] - reference) / reference;
+        println!(
+            "bottom-mounted cylinder {n} × 10: A11(0) {:.2} vs ρπa²h {reference:.2} ({:+.2} %); A22(0) {:.2}",
+            a0[0][0],
+            100.0 * e,
+            a0[1][1]
+        );
+        assert!(e.abs() < tol && (a0[1][1] - a0[0][0]).abs() < 1e-6 * reference);
+    }
+}

@@ -114,11 +114,6 @@ fn bad_input_gives_located_errors() {
             CASE.replace("omega_rad_s = [3.1321]", "omega_rad_s = [0.0]"),
             "omega_rad_s",
         ),
-        (
-            "depth-drift",
-            CASE.replace("water_depth_m = \"infinite\"", "water_depth_m = 50.0"),
-            "analysis.bem.drift",
-        ),
         ("drift", CASE.replace("\"near_field\"]", "\"sideways\"]"), "drift"),
         (
             "above",
@@ -192,5 +187,109 @@ fn finite_depth_cylinder_example_matches_maccamy_fuchs() {
             100.0 * (f / reference - 1.0)
         );
         assert!((f - reference).abs() < 0.02 * reference);
+    }
+}
+
+/// The example `bem-cylinder-finite-depth-drift` (fixed bottom-mounted
+/// cylinder, a = 1 m, h = 3 m, drift and limits in finite depth).
+const DRIFT_EXAMPLE: &str = include_str!("../../../examples/bem-cylinder-finite-depth-drift.toml");
+
+/// Mean drift in finite depth through the CLI: the example
+/// `bem-cylinder-finite-depth-drift`, reduced to ka = 1 on 32 × 10 panels to
+/// keep the test short (the example itself, 64 × 10 panels and ka = 0.5, 1,
+/// 2, is the library test's case, crates/moorsim-bem/tests/finite_depth_drift.rs:
+/// +2.7/+2.7, +0.5/+0.4, −4.2/−3.8 %), against the exact MacCamy & Fuchs
+/// drift 6884.87 N/m² at ka = 1 (computed in that test by integrating the
+/// exact potential), far and near field within the 5 % (the library
+/// finds +2.34 / +1.10 % on this mesh); the finite-depth limits are written
+/// (all entries defined: the body has no bottom, so no net flux).
+#[test]
+fn finite_depth_drift_example_matches_maccamy_fuchs() {
+    assert!(
+        DRIFT_EXAMPLE.contains("panels_around = 64") && DRIFT_EXAMPLE.contains("[2.10707, 3.12434, 4.42940]")
+    );
+    let text = DRIFT_EXAMPLE
+        .replace("panels_around = 64", "panels_around = 32")
+        .replace("[2.10707, 3.12434, 4.42940]", "[3.12434]");
+    let (o, out) = run_case("finite-drift", &text);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary"))
+        .expect("json");
+    let b = &s["load_cases"][0]["bem"];
+    let reference = 6884.87;
+    for method in ["drift_far_field", "drift_near_field"] {
+        let f = b[method][0][0][0].as_f64().expect("surge drift");
+        println!(
+            "CLI MacCamy–Fuchs drift ka = 1: {method} {f:.1} vs {reference:.1} ({:+.2} %)",
+            100.0 * (f / reference - 1.0)
+        );
+        assert!((f - reference).abs() < 0.05 * reference, "{method}");
+    }
+    for key in ["added_mass_zero_frequency", "added_mass_infinite_frequency"] {
+        let a = b[key].as_array().unwrap_or_else(|| panic!("{key} missing"));
+        assert_eq!(a.len(), 6);
+        let a11 = a[0][0].as_f64().expect("number");
+        // the cylinder's surge added mass is of the order of ρπa²h = 9.66e3 kg
+        assert!(a11 > 0.5 * 9.66e3 && a11 < 1.5 * 9.66e3, "{key} A11 = {a11}");
+        println!("CLI bottom-mounted cylinder {key} A11 = {a11:.1}");
+    }
+    let path = walk(&out)
+        .into_iter()
+        .find(|p| p.ends_with("hydrodb.json"))
+        .expect("hydrodb.json written");
+    let db: Value = serde_json::from_str(&std::fs::read_to_string(path).expect("hydrodb")).expect("json");
+    assert!(db["added_mass_zero_frequency"].is_array() && db["added_mass_infinite_frequency"].is_array());
+}
+
+/// Floating hemisphere in h = 5R through the CLI with drift and limits: the
+/// heave entries of A(0) are null (not defined in finite depth: A33 grows like
+/// ln(1/ω)); A11(0) and A33(∞) are within 1 % of the deep-water values of the
+/// same mesh (the bed 5R away raises them by the image dipole, O((R/2h)³):
+/// +0.36 %, +0.54 %; at h = 50R the library test finds < 1e-5), and the drift
+/// equals the deep-water drift within 1 %.
+#[test]
+fn finite_depth_hemisphere_drift_and_limits() {
+    let deep_case = CASE.replace("limits = false", "limits = true");
+    let finite_case = deep_case.replace("water_depth_m = \"infinite\"", "water_depth_m = 5.0");
+    let summary = |text: &str, name: &str| -> Value {
+        let (o, out) = run_case(name, text);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let s: Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary"))
+                .expect("json");
+        s["load_cases"][0]["bem"].clone()
+    };
+    let (d, f) = (
+        summary(&deep_case, "deep-limits"),
+        summary(&finite_case, "finite-limits"),
+    );
+    let a0 = &f["added_mass_zero_frequency"];
+    assert!(
+        a0[2][2].is_null() && a0[2][0].is_null() == a0[0][2].is_null(),
+        "A33(0) must be null: {a0}"
+    );
+    let (a11d, a11f) = (
+        d["added_mass_zero_frequency"][0][0]
+            .as_f64()
+            .expect("deep A11(0)"),
+        a0[0][0].as_f64().expect("finite A11(0)"),
+    );
+    let (a33d, a33f) = (
+        d["added_mass_infinite_frequency"][2][2]
+            .as_f64()
+            .expect("deep A33(inf)"),
+        f["added_mass_infinite_frequency"][2][2]
+            .as_f64()
+            .expect("finite A33(inf)"),
+    );
+    println!("CLI hemisphere h = 5R: A11(0) {a11f:.3} (deep {a11d:.3}), A33(∞) {a33f:.3} (deep {a33d:.3})");
+    assert!((a11f - a11d).abs() < 1e-2 * a11d && (a33f - a33d).abs() < 1e-2 * a33d);
+    for method in ["drift_far_field", "drift_near_field"] {
+        let (x, y) = (
+            d[method][0][0][0].as_f64().expect("deep drift"),
+            f[method][0][0][0].as_f64().expect("finite drift"),
+        );
+        println!("CLI hemisphere {method}: deep {x:.2}, h = 5R {y:.2}");
+        assert!((x - y).abs() < 0.01 * x.abs(), "{method}");
     }
 }

@@ -117,24 +117,9 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         .expect("dispatched only when present");
     let key = "analysis.bem";
     let water = build::water(case, lc)?;
-    // Finite depth: the first-order problem is solved with the finite-depth
-    // Green function; mean drift and the ω → 0 / ∞ added-mass limits are
-    // infinite-depth only in this version.
-    let finite_depth = matches!(water.depth, WaterDepth::Finite(_));
-    if finite_depth && !spec.drift.is_empty() {
-        bail!(case.key_error(
-            lc,
-            &format!("{key}.drift"),
-            "mean drift is computed in infinite depth only in this version: remove `drift` or use water_depth_m = \"infinite\""
-        ));
-    }
-    if finite_depth && spec.limits == Some(true) {
-        bail!(case.key_error(
-            lc,
-            &format!("{key}.limits"),
-            "the zero- and infinite-frequency added masses are computed in infinite depth only in this version: set limits = false"
-        ));
-    }
+    // Finite depth: the finite-depth Green function, drift (far and near
+    // field) and the ω → 0 / ∞ limits with the bed images; the heave (and
+    // waterplane-moment) entries of A(0) are not defined there (null).
     let mesh = load_mesh(case, lc)?;
     let body_spec = lc.spec.body.as_ref().expect("checked by load_mesh");
     let omega = omegas(case, lc, &spec.omega_rad_s)?;
@@ -231,7 +216,7 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         cog_m: cog,
         far_field_drift: far,
         near_field_drift: near,
-        limits: spec.limits.unwrap_or(!finite_depth),
+        limits: spec.limits.unwrap_or(true),
         settings,
     };
     let t0 = Instant::now();
@@ -438,7 +423,8 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
     s.insert("damping".into(), json!(db.radiation_damping));
     s.insert(
         "added_mass_zero_frequency".into(),
-        json!(db.added_mass_zero_frequency),
+        // NaN (finite depth: entries that grow like ln(1/ω)) → null
+        json!(result.added_mass_zero),
     );
     s.insert(
         "added_mass_infinite_frequency".into(),

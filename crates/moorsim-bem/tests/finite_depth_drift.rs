@@ -286,3 +286,43 @@ fn hemisphere_drift_shallow_and_optical_theorem() {
         assert!((ff[0] - nf[0]).abs() < 0.05 * ff[0].abs());
     }
 }
+
+/// The finite-depth far-field yaw moment obeys the moment transfer law
+/// M_z(body translated by d) = M_z + d_x F_y − d_y F_x (as in deep water,
+/// tests/drift.rs): this ties the constants of the yaw formula
+/// (ρc_s, ρgc_i/ω) to those of the force (ρk₀c_s, ρgk₀c_i/ω) in finite depth.
+/// Fixed half ellipsoid 2 × 1 × 1 m (144 panels: the law holds on any mesh,
+/// the two meshes being the same panels) in h = 2 m, ω = 2.5 rad/s
+/// (k₀h = 1.4), heading 150°.
+#[test]
+fn finite_depth_yaw_moment_obeys_the_transfer_law() {
+    let ellipsoid = |d: [f64; 3]| {
+        let mut mesh = hemisphere(1.0, 24, 6, false).expect("mesh");
+        for v in mesh.vertices.iter_mut() {
+            v[0] *= 2.0;
+        }
+        mesh.translate(d);
+        BemBody::new(&mesh, None).expect("body")
+    };
+    let d = [1.5, 0.8, 0.0];
+    let omega = 2.5;
+    let mut s = fixed_spec(WaterDepth::Finite(2.0), omega, vec![150.0]);
+    s.near_field_drift = false;
+    // the one-point wave-part rule (4× cheaper; the law does not depend on it)
+    s.settings.wave_quadrature_points = 1;
+    let r0 = solve_frequency(&ellipsoid([0.0; 3]), &s, omega).expect("solve");
+    let r1 = solve_frequency(&ellipsoid(d), &s, omega).expect("solve");
+    let (f0, f1) = (
+        r0.drift_far_field.expect("far")[0],
+        r1.drift_far_field.expect("far")[0],
+    );
+    let expect = f0[5] + d[0] * f0[1] - d[1] * f0[0];
+    let scale = f0[0].hypot(f0[1]) * 2.0;
+    println!(
+        "ellipsoid h = 2 m, ω = 2.5, 150°: F ({:.5e}, {:.5e}), Mz {:.5e}; shifted F ({:.5e}, {:.5e}), Mz {:.5e}, transfer law {expect:.5e}",
+        f0[0], f0[1], f0[5], f1[0], f1[1], f1[5]
+    );
+    assert!(f0[5].abs() > 0.05 * scale, "a non-trivial yaw moment");
+    assert!((f1[0] - f0[0]).abs() < 0.01 * scale && (f1[1] - f0[1]).abs() < 0.01 * scale);
+    assert!((f1[5] - expect).abs() < 0.01 * scale, "Mz {} vs {expect}", f1[5]);
+}

@@ -26,6 +26,11 @@
 //! (derivation in docs/theory/bem.md; checked by the moment transfer law
 //! under a translation of the body, tests/drift.rs).
 //!
+//! **Finite depth** (docs/theory/bem.md §5b): [`far_field`] and
+//! [`far_field_yaw`] with [`FarFieldConstants::finite`] — the same formulas
+//! with K → k₀ and the constants of the finite-depth Kochin function
+//! (c_s = κ/8π, c_i = ½); tests/finite_depth_drift.rs.
+//!
 //! **Near field** (direct pressure integration; Pinkster 1980 eq. 4.30,
 //! Pinkster & van Oortmerssen 1977), with n out of the body and X = ξ + α × x:
 //!

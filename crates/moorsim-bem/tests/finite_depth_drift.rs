@@ -187,13 +187,19 @@ fn cylinder_drift_against_maccamy_fuchs(kas: &[f64]) {
     }
 }
 
+// one frequency per test (each ~2.3 s in the test profile on an idle 2-core machine)
 #[test]
-fn bottom_mounted_cylinder_drift_long_waves() {
-    cylinder_drift_against_maccamy_fuchs(&[0.5, 1.0]);
+fn bottom_mounted_cylinder_drift_ka_0_5() {
+    cylinder_drift_against_maccamy_fuchs(&[0.5]);
 }
 
 #[test]
-fn bottom_mounted_cylinder_drift_short_waves() {
+fn bottom_mounted_cylinder_drift_ka_1() {
+    cylinder_drift_against_maccamy_fuchs(&[1.0]);
+}
+
+#[test]
+fn bottom_mounted_cylinder_drift_ka_2() {
     cylinder_drift_against_maccamy_fuchs(&[2.0]);
 }
 

@@ -33,8 +33,8 @@ fn max_diff(a: &Mat<C>, b: &Mat<C>) -> f64 {
 
 #[test]
 fn reciprocity_shortcut_equals_the_full_assembly() {
-    // 256 panels in deep water; 64 in finite depth (its Green function costs
-    // ≈ 20× the deep one near the body)
+    // 256 panels; 64 in finite depth at finite frequency (its Green function
+    // costs ≈ 20× the deep one near the body)
     let fine = hemisphere(1.0, 32, 8, false).expect("mesh");
     let coarse = hemisphere(1.0, 16, 4, false).expect("mesh");
     let deep = FreeSurface::Deep {
@@ -58,9 +58,25 @@ fn reciprocity_shortcut_equals_the_full_assembly() {
             false,
             false,
         ),
+        (
+            FreeSurface::FiniteDepthInfiniteFrequency { depth_m: 3.0 },
+            Formulation::Source,
+            false,
+            true,
+        ),
+        (
+            FreeSurface::FiniteDepthZeroFrequency { depth_m: 3.0 },
+            Formulation::Potential,
+            false,
+            false,
+        ),
     ];
     for (fs, formulation, with_lid, velocities) in cases {
-        let mesh = if fs.depth_m().is_some() { &coarse } else { &fine };
+        let mesh = if matches!(fs, FreeSurface::Finite { .. }) {
+            &coarse
+        } else {
+            &fine
+        };
         let lid = mesh.waterplane_lid_at(0.15, -1e-3).expect("lid");
         let body = BemBody::new(mesh, with_lid.then_some(&lid)).expect("body");
         let on = SolverSettings {

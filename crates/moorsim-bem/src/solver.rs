@@ -184,6 +184,21 @@ pub struct Influence {
     pub iterative_min_unknowns: usize,
 }
 
+/// The deep-water wave part at field point `x` of a source point `q` with
+/// weight `s`: [s G_w, s ∂G_w/∂x, s ∂G_w/∂y, s ∂G_w/∂z].
+#[inline(always)]
+fn deep_wave_point(k: f64, x: [f64; 3], q: [f64; 3], s: f64) -> [C; 4] {
+    let dq = sub(x, q);
+    let rh = (dq[0] * dq[0] + dq[1] * dq[1]).sqrt();
+    let w = deep::wave_part(k, rh, x[2] + q[2]);
+    let (gx, gy) = if rh > 0.0 {
+        (w.dg_dr * (s * dq[0] / rh), w.dg_dr * (s * dq[1] / rh))
+    } else {
+        (ZERO, ZERO)
+    };
+    [w.g * s, gx, gy, w.dg_dv * s]
+}
+
 /// Kernel of one source panel at one field point x: the potential
 /// (−1/4π)∫∫G dS split into its Rankine (real) and wave parts, its gradient
 /// with respect to the field point x, and its gradient with respect to the
@@ -196,7 +211,7 @@ struct KernelValue {
     grad_source: [C; 3],
 }
 
-#[inline]
+#[inline(always)]
 fn kernel(
     x: [f64; 3],
     self_panel: bool,
@@ -245,31 +260,24 @@ fn kernel(
     } = fs
     {
         // G_w(R, z + ζ): ∇_ξ has the horizontal part of −∇_x and ∂/∂ζ = ∂/∂z
-        let mut add = |q: [f64; 3], weight: f64| {
-            let dq = sub(x, q);
-            let rh = (dq[0] * dq[0] + dq[1] * dq[1]).sqrt();
-            let v = x[2] + q[2];
-            let w = deep::wave_part(wave_number_rad_m, rh, v);
-            let s = f * weight;
-            phi += w.g * s;
-            if rh > 0.0 {
-                let gx = w.dg_dr * (s * dq[0] / rh);
-                let gy = w.dg_dr * (s * dq[1] / rh);
-                grad[0] += gx;
-                grad[1] += gy;
-                grad_src[0] -= gx;
-                grad_src[1] -= gy;
-            }
-            grad[2] += w.dg_dv * s;
-            grad_src[2] += w.dg_dv * s;
-        };
+        let mut acc = [ZERO; 4];
         if wave_points > 1 && ri < near {
             for &(q, w) in gauss {
-                add(q, w);
+                let d = deep_wave_point(wave_number_rad_m, x, q, f * w);
+                for (a, v) in acc.iter_mut().zip(d) {
+                    *a += v;
+                }
             }
         } else {
-            add(c, p.area);
+            acc = deep_wave_point(wave_number_rad_m, x, c, f * p.area);
         }
+        phi += acc[0];
+        grad[0] += acc[1];
+        grad[1] += acc[2];
+        grad[2] += acc[3];
+        grad_src[0] -= acc[1];
+        grad_src[1] -= acc[2];
+        grad_src[2] += acc[3];
     }
     if let FreeSurface::Finite {
         wave_number_rad_m,
@@ -354,7 +362,7 @@ fn kernel(
 /// ∫∫ 1/|x − ξ| dS over panel `p` and its gradient with respect to x, at
 /// distance `r` from the centroid: exact (Hess–Smith/Newman) below `exact`,
 /// the 2×2 Gauss rule `gauss` below `near`, the centroid rule beyond.
-#[inline]
+#[inline(always)]
 fn rankine_tiered(
     p: &crate::rankine::FlatPanel,
     gauss: &[([f64; 3], f64); 4],

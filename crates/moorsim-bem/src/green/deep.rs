@@ -82,6 +82,7 @@ pub const ASYMPTOTIC_RHO: f64 = 20.0;
 
 /// G_w and its derivatives for wave number `k_rad_m` = ω²/g, horizontal
 /// distance `r_m` ≥ 0 and `v_m` = z + ζ ≤ 0.
+#[inline]
 pub fn wave_part(k_rad_m: f64, r_m: f64, v_m: f64) -> WavePart {
     let k = k_rad_m;
     let x = k * r_m;

@@ -300,20 +300,7 @@ pub fn solve_frequency_with_field(
     let k_inf = omega * omega / g;
     let depth = match water.depth {
         WaterDepth::Finite(h) => {
-            if !(h > 0.0 && h.is_finite()) {
-                return Err(Error::invalid("water_depth_m", format!("must be > 0, got {h}")));
-            }
-            let zmin = body
-                .elements
-                .iter()
-                .map(|e| e.flat.centroid[2])
-                .fold(0.0, f64::min);
-            if zmin < -h {
-                return Err(Error::invalid(
-                    "water_depth_m",
-                    format!("the mesh reaches z = {zmin} m, below the sea bed at z = −{h} m"),
-                ));
-            }
+            check_depth(body, h)?;
             Some(h)
         }
         WaterDepth::Infinite => None,

@@ -1087,22 +1087,6 @@ pub fn kochin_matrix(body: &BemBody, k: f64, depth_m: Option<f64>, angles_rad: &
     KochinOperator::new(body, k, depth_m, angles_rad, false, false).single
 }
 
-/// dH/dθ of [`kochin`] (profile [`kochin_profile`]; deep water for `depth_m`
-/// None) at one angle.
-pub fn kochin_derivative(body: &BemBody, sigma: &[C], k: f64, depth_m: Option<f64>, theta_rad: f64) -> C {
-    let (st, ct) = theta_rad.sin_cos();
-    let mut h = ZERO;
-    for (el, s) in body.elements.iter().zip(sigma) {
-        let c = el.flat.centroid;
-        h += s
-            * el.flat.area
-            * kochin_profile(k, depth_m, c[2])
-            * C::from_polar(1.0, k * (c[0] * ct + c[1] * st))
-            * C::new(0.0, k * (-c[0] * st + c[1] * ct));
-    }
-    h
-}
-
 /// Dot product helper for callers.
 pub fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
     dot(a, b)

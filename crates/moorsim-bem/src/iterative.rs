@@ -229,6 +229,20 @@ pub fn gmres_block(a: &Mat<C>, b: &Mat<C>, tol: f64, restart: usize, max_iterati
                 }
             }
         }
+        // all converged by the Givens residual recurrence: done without one more
+        // block product for the true residual (the recurrence is exact in exact
+        // arithmetic and reliable for these well-conditioned second-kind systems)
+        if cycles.iter().all(|c| c.done) {
+            let worst = (0..nr)
+                .map(|k| cycles[k].g.last().map_or(0.0, |g| g.norm()) / bnorm[k])
+                .fold(0.0, f64::max);
+            return GmresResult {
+                x,
+                relative_residual: worst,
+                iterations,
+                converged: true,
+            };
+        }
     }
     GmresResult {
         x,

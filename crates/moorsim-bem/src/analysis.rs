@@ -332,7 +332,6 @@ pub fn solve_frequency_with_field(
         ));
     }
     settings.velocities = spec.near_field_drift;
-    let inf = assemble(body, fs, &settings);
     let nb = spec.headings_deg.len();
     // right-hand sides: 6 radiation + nβ diffraction
     let mut rhs = radiation_rhs(body);
@@ -359,6 +358,8 @@ pub fn solve_frequency_with_field(
         );
         incident.push(inc);
     }
+    // the potential formulation forms S·V_n during the assembly
+    let inf = crate::solver::assemble_with_rhs(body, fs, &settings, Some(&rhs));
     let sol = solve(body, &inf, &rhs)?;
     // radiation coefficients
     let mut a = [[0.0; 6]; 6];

@@ -176,8 +176,11 @@ pub struct Influence {
     pub system: Vec<Mat<C>>,
     /// The formulation `system` belongs to.
     pub formulation: Formulation,
-    /// Potential matrix, per parity.
+    /// Potential matrix, per parity (0 × 0 when `potential_rhs` replaces it).
     pub potential: Vec<Mat<C>>,
+    /// The products S·V_n per parity (ne × problems), formed during the
+    /// assembly instead of S ([`assemble_with_rhs`]).
+    pub potential_rhs: Option<Vec<Mat<C>>>,
     /// Gradient matrices (x, y, z), per parity, if requested.
     pub gradient: Option<Vec<[Mat<C>; 3]>>,
     /// From [`SolverSettings::iterative_min_unknowns`].
@@ -570,6 +573,19 @@ fn entries(
 /// gradient, the transposed entry (e, i), G(x_e; c_i) = G(x_i; c_e),
 /// ∇_x G(x_e; c_i) = ∇_ξ G(x_i; ξ)|c_e, scaled by the area ratio A_i/A_e.
 pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> Influence {
+    assemble_with_rhs(body, fs, settings, None)
+}
+
+/// [`assemble`]; in the potential formulation with the right-hand sides `rhs`
+/// (normal velocities per problem and full element, as later given to
+/// [`solve`]) the products S·V_n are formed during the assembly and S itself is
+/// not stored (one dense matrix and one matrix product less per parity).
+pub fn assemble_with_rhs(
+    body: &BemBody,
+    fs: FreeSurface,
+    settings: &SolverSettings,
+    rhs: Option<&[Vec<C>]>,
+) -> Influence {
     let ne = body.n_elements();
     let np = body.n_parities();
     let nimg = body.images.len();
@@ -577,10 +593,31 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
     let want_grad = settings.velocities && !potential_formulation;
     let reciprocity = nimg == 1 && settings.reciprocity;
     let gauss: Vec<[([f64; 3], f64); 4]> = body.elements.iter().map(|e| gauss_points_2x2(&e.flat)).collect();
+    let mut fused_products: Vec<Mat<C>> = Vec::new();
     let nmat = if want_grad { 5 } else { 2 };
+    // potential formulation with known right-hand sides: S·V_n instead of S
+    let fused_rhs = rhs.filter(|_| potential_formulation);
+    let nr = fused_rhs.map_or(0, |r| r.len());
+    let bp: Vec<Mat<C>> = match fused_rhs {
+        Some(r) => (0..np).map(|p| parity_rhs(body, r, p)).collect(),
+        None => Vec::new(),
+    };
     // matrices [parity][system, potential (, ∂/∂x, ∂/∂y, ∂/∂z)], written in place
-    let mut mats: Vec<Mat<C>> = (0..np * nmat).map(|_| Mat::<C>::zeros(ne, ne)).collect();
-    let out: Vec<SharedColumns> = mats.iter_mut().map(SharedColumns::new).collect();
+    let store = |k: usize| k != 1 || fused_rhs.is_none();
+    let mut mats: Vec<Mat<C>> = (0..np * nmat)
+        .map(|q| {
+            if store(q % nmat) {
+                Mat::<C>::zeros(ne, ne)
+            } else {
+                Mat::<C>::zeros(0, 0)
+            }
+        })
+        .collect();
+    let out: Vec<Option<SharedColumns>> = mats
+        .iter_mut()
+        .enumerate()
+        .map(|(q, m)| store(q % nmat).then(|| SharedColumns::new(m)))
+        .collect();
     // the entries of (collocation i, source column e) over all images, with the jump
     let general = |i: usize, e: usize| -> [[C; 5]; 4] {
         let pi = &body.elements[i].flat;
@@ -635,8 +672,16 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
     let write = |i: usize, e: usize, acc: &[[C; 5]; 4]| {
         for (p, a) in acc.iter().enumerate().take(np) {
             for k in 0..nmat {
-                unsafe { out[p * nmat + k].set(i, e, a[k]) };
+                if let Some(o) = &out[p * nmat + k] {
+                    unsafe { o.set(i, e, a[k]) };
+                }
             }
+        }
+    };
+    // S_ie · V_n,e of parity p added to row `r` of a partial sum `buf` (nr per row)
+    let add_rhs = |buf: &mut [C], r: usize, p: usize, e: usize, s_ie: C| {
+        for k in 0..nr {
+            buf[r * nr + k] += s_ie * bp[p][(e, k)];
         }
     };
     if reciprocity {
@@ -646,77 +691,138 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
         const TILE: usize = 64;
         let nt = ne.div_ceil(TILE);
         let tiles: Vec<(usize, usize)> = (0..nt).flat_map(|a| (a..nt).map(move |b| (a, b))).collect();
-        tiles.into_par_iter().for_each(|(ti, tj)| {
-            crate::iterative::clear_upper_simd_state();
-            let rows = ti * TILE..((ti + 1) * TILE).min(ne);
-            for e in tj * TILE..((tj + 1) * TILE).min(ne) {
-                let src = &body.elements[e].flat;
-                for i in rows.clone() {
-                    if ti == tj && i > e {
-                        break; // the diagonal tile: pairs i ≤ e give both entries
+        let partial: Vec<(usize, Vec<C>, usize, Vec<C>)> = tiles
+            .into_par_iter()
+            .map(|(ti, tj)| {
+                crate::iterative::clear_upper_simd_state();
+                let rows = ti * TILE..((ti + 1) * TILE).min(ne);
+                let cols = tj * TILE..((tj + 1) * TILE).min(ne);
+                let (r0, c0) = (rows.start, cols.start);
+                let mut acc_i = vec![ZERO; rows.len() * nr];
+                let mut acc_j = vec![ZERO; if ti == tj { 0 } else { cols.len() * nr }];
+                // S·V_n contribution of entry (row, col) of the potential matrix
+                let mut rhs_entry = |row: usize, col: usize, s_rc: C| {
+                    if nr == 0 {
+                        return;
                     }
-                    if i == e {
-                        write(i, e, &general(i, e));
-                        continue;
+                    if rows.contains(&row) {
+                        add_rhs(&mut acc_i, row - r0, 0, col, s_rc);
+                    } else {
+                        add_rhs(&mut acc_j, row - c0, 0, col, s_rc);
                     }
-                    let pi = &body.elements[i].flat;
-                    if !one_point_both_ways(pi, src, fs, settings) {
-                        write(i, e, &general(i, e));
-                        write(e, i, &general(e, i));
-                        continue;
+                };
+                for e in tj * TILE..((tj + 1) * TILE).min(ne) {
+                    let src = &body.elements[e].flat;
+                    for i in rows.clone() {
+                        if ti == tj && i > e {
+                            break; // the diagonal tile: pairs i ≤ e give both entries
+                        }
+                        if i == e {
+                            let g = general(i, e);
+                            write(i, e, &g);
+                            rhs_entry(i, e, g[0][1]);
+                            continue;
+                        }
+                        let pi = &body.elements[i].flat;
+                        if !one_point_both_ways(pi, src, fs, settings) {
+                            let (g, h) = (general(i, e), general(e, i));
+                            write(i, e, &g);
+                            write(e, i, &h);
+                            rhs_entry(i, e, g[0][1]);
+                            rhs_entry(e, i, h[0][1]);
+                            continue;
+                        }
+                        let (x, n) = (pi.centroid, pi.normal);
+                        let kv = kernel(x, false, src, &gauss[e], fs, settings);
+                        let (lid_i, lid_e) = (i >= body.n_body, e >= body.n_body);
+                        let (sys, pot, g) = entries(
+                            &kv,
+                            kv.rankine,
+                            n,
+                            src.normal,
+                            potential_formulation,
+                            lid_i,
+                            lid_e,
+                        );
+                        // the transposed pair (collocation e, source i): G(x_e; c_i) = G(x_i; c_e),
+                        // ∇_x G(x_e; c_i) = ∇_ξ G(x_i; ξ)|c_e, ∇_ξ G(x_e; ξ)|c_i = ∇_x G(x_i; c_e)
+                        let ratio = pi.area / src.area;
+                        let transposed = KernelValue {
+                            rankine: kv.rankine * ratio,
+                            wave: kv.wave * ratio,
+                            grad_field: kv.grad_source.map(|v| v * ratio),
+                            grad_source: kv.grad_field.map(|v| v * ratio),
+                        };
+                        let (sys_t, pot_t, gt) = entries(
+                            &transposed,
+                            transposed.rankine,
+                            src.normal,
+                            n,
+                            potential_formulation,
+                            lid_e,
+                            lid_i,
+                        );
+                        let mut a = [[ZERO; 5]; 4];
+                        let mut b = [[ZERO; 5]; 4];
+                        a[0][0] = sys;
+                        a[0][1] = pot;
+                        b[0][0] = sys_t;
+                        b[0][1] = pot_t;
+                        if want_grad {
+                            a[0][2..5].copy_from_slice(&g);
+                            b[0][2..5].copy_from_slice(&gt);
+                        }
+                        write(i, e, &a);
+                        write(e, i, &b);
+                        rhs_entry(i, e, pot);
+                        rhs_entry(e, i, pot_t);
                     }
-                    let (x, n) = (pi.centroid, pi.normal);
-                    let kv = kernel(x, false, src, &gauss[e], fs, settings);
-                    let (lid_i, lid_e) = (i >= body.n_body, e >= body.n_body);
-                    let (sys, pot, g) = entries(
-                        &kv,
-                        kv.rankine,
-                        n,
-                        src.normal,
-                        potential_formulation,
-                        lid_i,
-                        lid_e,
-                    );
-                    // the transposed pair (collocation e, source i): G(x_e; c_i) = G(x_i; c_e),
-                    // ∇_x G(x_e; c_i) = ∇_ξ G(x_i; ξ)|c_e, ∇_ξ G(x_e; ξ)|c_i = ∇_x G(x_i; c_e)
-                    let ratio = pi.area / src.area;
-                    let transposed = KernelValue {
-                        rankine: kv.rankine * ratio,
-                        wave: kv.wave * ratio,
-                        grad_field: kv.grad_source.map(|v| v * ratio),
-                        grad_source: kv.grad_field.map(|v| v * ratio),
-                    };
-                    let (sys_t, pot_t, gt) = entries(
-                        &transposed,
-                        transposed.rankine,
-                        src.normal,
-                        n,
-                        potential_formulation,
-                        lid_e,
-                        lid_i,
-                    );
-                    let mut a = [[ZERO; 5]; 4];
-                    let mut b = [[ZERO; 5]; 4];
-                    a[0][0] = sys;
-                    a[0][1] = pot;
-                    b[0][0] = sys_t;
-                    b[0][1] = pot_t;
-                    if want_grad {
-                        a[0][2..5].copy_from_slice(&g);
-                        b[0][2..5].copy_from_slice(&gt);
+                }
+                (r0, acc_i, c0, acc_j)
+            })
+            .collect();
+        if nr > 0 {
+            let mut sb = Mat::<C>::zeros(ne, nr);
+            for (r0, acc_i, c0, acc_j) in &partial {
+                for (start, acc) in [(*r0, acc_i), (*c0, acc_j)] {
+                    for (q, v) in acc.iter().enumerate() {
+                        sb[(start + q / nr, q % nr)] += *v;
                     }
-                    write(i, e, &a);
-                    write(e, i, &b);
                 }
             }
-        });
+            fused_products.push(sb);
+        }
     } else {
-        (0..ne).into_par_iter().for_each(|e| {
-            crate::iterative::clear_upper_simd_state();
-            for i in 0..ne {
-                write(i, e, &general(i, e));
+        let acc = (0..ne)
+            .into_par_iter()
+            .fold(
+                || vec![ZERO; np * ne * nr],
+                |mut acc, e| {
+                    crate::iterative::clear_upper_simd_state();
+                    for i in 0..ne {
+                        let g = general(i, e);
+                        write(i, e, &g);
+                        for (p, gp) in g.iter().enumerate().take(if nr > 0 { np } else { 0 }) {
+                            add_rhs(&mut acc[p * ne * nr..], i, p, e, gp[1]);
+                        }
+                    }
+                    acc
+                },
+            )
+            .reduce(
+                || vec![ZERO; np * ne * nr],
+                |mut a, b| {
+                    for (x, y) in a.iter_mut().zip(&b) {
+                        *x += *y;
+                    }
+                    a
+                },
+            );
+        if nr > 0 {
+            for p in 0..np {
+                fused_products.push(Mat::from_fn(ne, nr, |i, k| acc[(p * ne + i) * nr + k]));
             }
-        });
+        }
     }
     drop(out);
     let mut mats = mats.into_iter();
@@ -735,6 +841,7 @@ pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> I
         system,
         formulation: settings.formulation,
         potential,
+        potential_rhs: fused_rhs.map(|_| fused_products),
         gradient,
         iterative_min_unknowns: settings.iterative_min_unknowns,
     }
@@ -825,6 +932,23 @@ pub struct FieldSolution {
     pub velocity: Option<Vec<Vec<[C; 3]>>>,
 }
 
+/// The parity-`p` component of the right-hand sides `rhs[k][J]` on the stored
+/// elements (ne × problems; lid rows 0).
+fn parity_rhs(body: &BemBody, rhs: &[Vec<C>], p: usize) -> Mat<C> {
+    let ne = body.n_elements();
+    let nimg = body.images.len();
+    Mat::from_fn(ne, rhs.len(), |e, k| {
+        if e >= body.n_body {
+            return ZERO;
+        }
+        let mut s = ZERO;
+        for m in 0..nimg {
+            s += rhs[k][body.full_index(m, e)] * body.parity_sign(p, m);
+        }
+        s / nimg as f64
+    })
+}
+
 /// Solve for the right-hand sides `rhs[k][J]` (normal velocity at full body
 /// element J; lid rows are set to 0 internally). One LU per parity.
 pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSolution> {
@@ -845,21 +969,23 @@ pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSol
     let mut potential = vec![vec![ZERO; nf]; nr];
     let mut velocity = inf.gradient.as_ref().map(|_| vec![vec![[ZERO; 3]; nf]; nr]);
     for p in 0..body.n_parities() {
-        // parity component of the right-hand sides
-        let b = Mat::from_fn(ne, nr, |e, k| {
-            if e >= body.n_body {
-                return ZERO;
-            }
-            let mut s = ZERO;
-            for m in 0..nimg {
-                s += rhs[k][body.full_index(m, e)] * body.parity_sign(p, m);
-            }
-            s / nimg as f64
-        });
+        let b = parity_rhs(body, rhs, p);
         // potential formulation: (½I + D) φ − S_L μ = S V_n on the body and
         // −D φ + S_L μ = −S V_n on the lid (module docs)
         let b = if potential_formulation {
-            let mut sb = crate::iterative::par_matmul(&inf.potential[p], &b);
+            let mut sb = match &inf.potential_rhs {
+                Some(products) => {
+                    let q = &products[p];
+                    if q.nrows() != ne || q.ncols() != nr {
+                        return Err(Error::invalid(
+                            "rhs",
+                            "the right-hand sides differ from those given to assemble_with_rhs",
+                        ));
+                    }
+                    q.clone()
+                }
+                None => crate::iterative::par_matmul(&inf.potential[p], &b),
+            };
             for e in body.n_body..ne {
                 for k in 0..nr {
                     sb[(e, k)] = -sb[(e, k)];

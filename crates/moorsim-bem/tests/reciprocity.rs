@@ -102,3 +102,67 @@ fn reciprocity_shortcut_equals_the_full_assembly() {
         }
     }
 }
+
+/// The potential formulation's S·V_n formed during the assembly
+/// (`assemble_with_rhs`, S not stored) gives the same solution as the product
+/// with the stored S: full mesh (tile path) and quarter mesh with both symmetry
+/// planes (column path, 4 parities), with the lid; to 1e-12 of the largest
+/// potential.
+#[test]
+fn fused_right_hand_sides_equal_the_matrix_product() {
+    use moorsim_bem::solver::{assemble_with_rhs, solve};
+    let fs = FreeSurface::Deep {
+        omega_rad_s: 9.81f64.sqrt(),
+        wave_number_rad_m: 1.0,
+    };
+    let settings = SolverSettings {
+        formulation: Formulation::Potential,
+        velocities: false,
+        ..SolverSettings::default()
+    };
+    let half = hemisphere(1.0, 32, 8, true).expect("mesh");
+    let quarter = half
+        .symmetric_part(moorsim_mesh::Symmetry {
+            yz_plane: true,
+            ..half.symmetry
+        })
+        .expect("quarter");
+    let full = hemisphere(1.0, 32, 8, false).expect("mesh");
+    for (name, mesh) in [("full", &full), ("quarter", &quarter)] {
+        let lid = mesh.waterplane_lid_at(0.15, -1e-3).expect("lid");
+        let body = BemBody::new(mesh, Some(&lid)).expect("body");
+        // radiation right-hand sides and one incident-like complex one
+        let mut rhs: Vec<Vec<C>> = (0..6)
+            .map(|j| {
+                body.elements
+                    .iter()
+                    .map(|el| C::new(el.generalised_normal[j], 0.0))
+                    .collect()
+            })
+            .collect();
+        rhs.push(
+            body.elements
+                .iter()
+                .map(|el| C::from_polar(el.flat.normal[2], el.flat.centroid[0]))
+                .collect(),
+        );
+        let plain = solve(&body, &assemble(&body, fs, &settings), &rhs).expect("solve");
+        let fused = solve(&body, &assemble_with_rhs(&body, fs, &settings, Some(&rhs)), &rhs).expect("solve");
+        let scale = plain
+            .potential
+            .iter()
+            .flatten()
+            .fold(0.0f64, |m, v| m.max(v.norm()));
+        let diff = plain
+            .potential
+            .iter()
+            .flatten()
+            .zip(fused.potential.iter().flatten())
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).norm()));
+        println!(
+            "{name}: fused vs stored S relative difference {:.2e}",
+            diff / scale
+        );
+        assert!(diff < 1e-12 * scale, "{name}: {diff} vs {scale}");
+    }
+}

@@ -781,3 +781,56 @@ fn ikeda_components_against_the_simplified_ikeda_method() {
         assert!(e / e_si > 1.0 / 2.5 && e / e_si < 2.5);
     }
 }
+
+/// Zero-speed sway and roll radiation coefficients, strip theory against the
+/// 3-D panel method on the classical Wigley hull (reference
+/// `data/wigley_bem_sway_roll.csv`, README there). Asserted where strip theory
+/// is expected to hold: the added masses A22, A44, A24 within 10 % for
+/// ω ≤ 0.9 rad/s (measured 1–7 %), the damping B22, B44, B24 within 10 % at
+/// 1.2 rad/s (measured +4.2 / +7.5 / +5.6 %). Printed, not asserted: the
+/// damping in longer waves, where strip theory gives 1.15–1.35× (B22) and 1.4–2×
+/// (B44) the 3-D values at 0.7–1.0 rad/s and far more below 0.6 rad/s (the
+/// known 3-D end and wave-interference effect on slender-body radiation; KL =
+/// 6.5 at 0.8 rad/s), and the added masses at 1.0–1.2 rad/s (−6 to −23 %: the
+/// 2-D curves run ahead of the 3-D ones in frequency). The B44 ratio is also
+/// the size of the difference between our Ikeda "wave" component (strip-theory
+/// potential roll damping) and the simplified Ikeda method's regression
+/// (docs/validation/strip.md).
+#[test]
+fn strip_sway_roll_coefficients_against_the_panel_method_on_the_wigley_hull() {
+    let reference = include_str!("data/wigley_bem_sway_roll.csv");
+    let hull = Hull::wigley(100.0, 10.0, 6.25, 0.0, 0.0, 21, Layout::Monohull).expect("wigley");
+    let mass = MassProperties {
+        vcg_m: -3.0,
+        roll_gyradius_m: 4.0,
+        pitch_gyradius_m: Some(25.0),
+        yaw_gyradius_m: Some(25.0),
+    };
+    let m = StripModel::new(hull, settings(), mass, RollDamping::FractionOfCritical(0.05)).expect("model");
+    for line in reference.lines().skip(1) {
+        let v: Vec<f64> = line
+            .split(',')
+            .map(|s| s.trim().parse().expect("number"))
+            .collect();
+        let w = v[0];
+        let (a, b) = m.radiation_matrices(w, 0.0);
+        let ours = [a[1][1], b[1][1], a[3][3], b[3][3], a[1][3], b[1][3]];
+        let names = ["A22", "B22", "A44", "B44", "A24", "B24"];
+        let mut row = format!("Wigley ω = {w:.1}:");
+        for k in 0..6 {
+            row += &format!(" {} {:+.1} %", names[k], 100.0 * (ours[k] - v[1 + k]) / v[1 + k]);
+        }
+        println!("{row}");
+        let rel = |k: usize| ((ours[k] - v[1 + k]) / v[1 + k]).abs();
+        if w < 0.95 {
+            for k in [0, 2, 4] {
+                assert!(rel(k) < 0.10, "{} at ω = {w}: {}", names[k], rel(k));
+            }
+        }
+        if w > 1.15 {
+            for k in [1, 3, 5] {
+                assert!(rel(k) < 0.10, "{} at ω = {w}: {}", names[k], rel(k));
+            }
+        }
+    }
+}

@@ -535,6 +535,11 @@ pub fn solve_frequency_with_field(
         let segments = drift::waterline_segments(body);
         let points: Vec<[f64; 3]> = segments.iter().map(|s| s.1).collect();
         let wl_phi = potential_at_points(body, fs, &settings, &points, &sol.sigma);
+        let gauss_velocities = if settings.near_field_gauss_points {
+            Some(crate::solver::velocity_at_gauss_points(body, &settings, &sol)?)
+        } else {
+            None
+        };
         Some(
             (0..nb)
                 .map(|ib| {
@@ -572,17 +577,52 @@ pub fn solve_frequency_with_field(
                         mass_kg: spec.mass_matrix[0][0],
                         cog_m: spec.cog_m,
                     };
-                    drift::near_field(
-                        body,
-                        &sol,
-                        &incident[ib],
-                        6 + ib,
-                        &first_order,
-                        omega,
-                        water,
-                        &segments,
-                        &total,
-                    )
+                    // total velocity: incident + diffraction + Σ iωξ_j radiation
+                    let iw = C::new(0.0, omega);
+                    let incident_at = |x: [f64; 3]| match depth {
+                        None => incident_deep(omega, k, g, beta, x).1,
+                        Some(h) => crate::solver::incident_finite(omega, k, h, g, beta, x).1,
+                    };
+                    let combine = |inc: [C; 3], v: &dyn Fn(usize) -> [C; 3]| -> [C; 3] {
+                        let mut u = inc;
+                        let d = v(6 + ib);
+                        for c in 0..3 {
+                            u[c] += d[c];
+                        }
+                        for (m, r) in xi.iter().enumerate() {
+                            let vm = v(m);
+                            for c in 0..3 {
+                                u[c] += iw * r * vm[c];
+                            }
+                        }
+                        u
+                    };
+                    match gauss_velocities.as_ref() {
+                        Some(gv) => {
+                            let total_v: Vec<[[C; 3]; 4]> = (0..body.elements.len())
+                                .map(|j| {
+                                    std::array::from_fn(|q| {
+                                        combine(incident_at(gv.points[j][q].0), &|p| gv.velocity[p][j][q])
+                                    })
+                                })
+                                .collect();
+                            let bv = drift::BodyVelocity::GaussPoints {
+                                points: &gv.points,
+                                total: &total_v,
+                            };
+                            drift::near_field(body, &bv, &first_order, omega, water, &segments, &total)
+                        }
+                        None => {
+                            let vel = sol.velocity.as_ref().ok_or_else(|| {
+                                Error::invalid("drift", "near-field drift needs the body velocities")
+                            })?;
+                            let total_v: Vec<[C; 3]> = (0..body.elements.len())
+                                .map(|j| combine(incident[ib][j].1, &|p| vel[p][j]))
+                                .collect();
+                            let bv = drift::BodyVelocity::Centroids(&total_v);
+                            drift::near_field(body, &bv, &first_order, omega, water, &segments, &total)
+                        }
+                    }
                 })
                 .collect::<Result<Vec<_>>>()?,
         )

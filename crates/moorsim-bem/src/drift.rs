@@ -85,7 +85,6 @@ use num_complex::Complex64;
 
 use crate::body::BemBody;
 use crate::rankine::{cross, norm, sub};
-use crate::solver::FieldSolution;
 
 type C = Complex64;
 
@@ -271,6 +270,17 @@ pub fn waterline_segments(body: &BemBody) -> Vec<(usize, [f64; 3], f64)> {
     out
 }
 
+/// The total first-order fluid velocity on the body for terms II and III:
+/// at the panel centroids, or at the 2×2 Gauss points of each panel
+/// ([`crate::solver::velocity_at_gauss_points`]; indexed by full element).
+pub enum BodyVelocity<'a> {
+    Centroids(&'a [[C; 3]]),
+    GaussPoints {
+        points: &'a [[([f64; 3], f64); 4]],
+        total: &'a [[[C; 3]; 4]],
+    },
+}
+
 /// The rigid-body data of the near-field terms IV and V.
 #[derive(Debug, Clone, Copy)]
 pub struct FirstOrderBody {
@@ -290,9 +300,7 @@ pub struct FirstOrderBody {
 #[allow(clippy::too_many_arguments)]
 pub fn near_field(
     body: &BemBody,
-    sol: &FieldSolution,
-    incident: &[(C, [C; 3])],
-    diffraction_index: usize,
+    velocity: &BodyVelocity,
     motion_data: &FirstOrderBody,
     omega: f64,
     water: &Water,
@@ -301,10 +309,6 @@ pub fn near_field(
 ) -> Result<[f64; 6]> {
     let rho = water.rho_kg_m3;
     let g = water.g_m_s2;
-    let vel = sol
-        .velocity
-        .as_ref()
-        .ok_or_else(|| moorsim_core::Error::invalid("drift", "near-field drift needs the body velocities"))?;
     let rao = &motion_data.rao;
     let iw = C::new(0.0, omega);
     let xt = [rao[0], rao[1], rao[2]];
@@ -318,23 +322,26 @@ pub fn near_field(
         ]
     };
     let mut f = [0.0; 6];
-    // II and III
+    // II and III, at the panel centroids or at their Gauss points
+    let mut add = |u: [C; 3], x: [f64; 3], n: [f64; 3], weight: f64| {
+        let u2 = u[0].norm_sqr() + u[1].norm_sqr() + u[2].norm_sqr();
+        let xm = motion(x);
+        let xdot = (0..3).map(|c| xm[c] * (iw * u[c]).conj()).sum::<C>().re;
+        let rn = cross(x, n);
+        let gn = [n[0], n[1], n[2], rn[0], rn[1], rn[2]];
+        for (k, fk) in f.iter_mut().enumerate() {
+            *fk += (0.25 * rho * u2 + 0.5 * rho * xdot) * gn[k] * weight;
+        }
+    };
     for j in body.body_indices() {
         let el = &body.elements[j];
-        let a = el.flat.area;
-        let mut u = incident[j].1;
-        for c in 0..3 {
-            u[c] += vel[diffraction_index][j][c];
-            for (m, r) in rao.iter().enumerate() {
-                u[c] += iw * r * vel[m][j][c];
+        match velocity {
+            BodyVelocity::Centroids(u) => add(u[j], el.flat.centroid, el.flat.normal, el.flat.area),
+            BodyVelocity::GaussPoints { points, total } => {
+                for (q, &(x, w)) in points[j].iter().enumerate() {
+                    add(total[j][q], x, el.flat.normal, w);
+                }
             }
-        }
-        let u2 = u[0].norm_sqr() + u[1].norm_sqr() + u[2].norm_sqr();
-        let x = motion(el.flat.centroid);
-        let xdot = (0..3).map(|c| x[c] * (iw * u[c]).conj()).sum::<C>().re;
-        for (k, fk) in f.iter_mut().enumerate() {
-            let nk = el.generalised_normal[k] * a;
-            *fk += 0.25 * rho * u2 * nk + 0.5 * rho * xdot * nk;
         }
     }
     // I waterline

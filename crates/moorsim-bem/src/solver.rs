@@ -137,6 +137,10 @@ pub struct SolverSettings {
     /// Without symmetry planes, evaluate the pairs that use the one-point rule
     /// both ways once (G(x_i; c_j) = G(x_j; c_i)); off only to check it.
     pub reciprocity: bool,
+    /// Near-field drift: the velocity-squared and motion × pressure-gradient
+    /// terms at the 2×2 Gauss points of each panel ([`velocity_at_gauss_points`];
+    /// default) instead of the centroids.
+    pub near_field_gauss_points: bool,
 }
 
 /// The boundary integral equation.
@@ -164,6 +168,7 @@ impl Default for SolverSettings {
             panel_averaged_potential: true,
             formulation: Formulation::Source,
             reciprocity: true,
+            near_field_gauss_points: true,
         }
     }
 }
@@ -437,7 +442,7 @@ fn rankine_average(
 
 /// 2×2 Gauss points of a flat panel (bilinear map of its vertices; a triangle
 /// is the degenerate quadrilateral), weights scaled to sum to the panel area.
-fn gauss_points_2x2(p: &crate::rankine::FlatPanel) -> [([f64; 3], f64); 4] {
+pub fn gauss_points_2x2(p: &crate::rankine::FlatPanel) -> [([f64; 3], f64); 4] {
     let v = p.vertices;
     let g = 0.5 / 3f64.sqrt();
     let mut out = [([0.0; 3], 0.0); 4];
@@ -880,6 +885,88 @@ pub fn potential_at_points(
                 .collect()
         })
         .collect()
+}
+
+/// The 2×2 Gauss points (moved 1e-6 panel radii into the fluid) and weights of
+/// every full element, and the disturbance velocity of every problem of the
+/// source solution `sol` there: [problem][element][point]. The centroid
+/// velocity of `sol` is corrected by the panels within the near-field radius
+/// directly or through their free-surface image — the own panel, whose tangential velocity
+/// varies strongly (logarithmically at its edges), and its neighbours — through
+/// their Rankine part 1/r + 1/r′; the smooth wave part and the contribution of
+/// the distant panels are taken as constant over the panel. Used by the near-field drift, whose velocity-squared and
+/// motion × pressure-gradient terms converge much faster with this panel
+/// quadrature than with the centroid values (docs/validation/bem.md).
+pub fn velocity_at_gauss_points(
+    body: &BemBody,
+    settings: &SolverSettings,
+    sol: &FieldSolution,
+) -> Result<GaussVelocities> {
+    let vel = sol
+        .velocity
+        .as_ref()
+        .ok_or_else(|| Error::invalid("drift", "the Gauss-point velocities need the centroid velocities"))?;
+    let gauss: Vec<[([f64; 3], f64); 4]> = body.elements.iter().map(|e| gauss_points_2x2(&e.flat)).collect();
+    let np = sol.sigma.len();
+    // per element: its Gauss points and, per problem, the velocity there
+    type PanelPoints = ([([f64; 3], f64); 4], Vec<[[C; 3]; 4]>);
+    let per_element: Vec<PanelPoints> = (0..body.elements.len())
+        .into_par_iter()
+        .map(|j| {
+            crate::iterative::clear_upper_simd_state();
+            let pj = &body.elements[j].flat;
+            let lid = j % body.n_elements() >= body.n_body;
+            let shift = 1e-6 * pj.radius;
+            let off = |x: [f64; 3]| {
+                [
+                    x[0] + shift * pj.normal[0],
+                    x[1] + shift * pj.normal[1],
+                    x[2] + shift * pj.normal[2],
+                ]
+            };
+            let pts: [([f64; 3], f64); 4] = std::array::from_fn(|q| (off(gauss[j][q].0), gauss[j][q].1));
+            let centre = off(pj.centroid);
+            let mut u: Vec<[[C; 3]; 4]> = (0..np).map(|p| [vel[p][j]; 4]).collect();
+            for (i, el) in body.elements.iter().enumerate() {
+                // the panels whose own singular part varies across panel j: the
+                // direct and free-surface image distance within the near-field radius
+                // (the bed image is smooth here unless the body stands on the bed)
+                if lid
+                    || i != j && one_point_both_ways(pj, &el.flat, FreeSurface::InfiniteFrequency, settings)
+                {
+                    continue;
+                }
+                // the Rankine part 1/r + 1/r′ only (ZeroFrequency: the image sign of
+                // any finite frequency); the wave part is smooth across the panel
+                let rankine = FreeSurface::ZeroFrequency;
+                let g0 = kernel(centre, false, &el.flat, &gauss[i], rankine, settings).grad_field;
+                for (q, (x, _)) in pts.iter().enumerate() {
+                    let gq = kernel(*x, false, &el.flat, &gauss[i], rankine, settings).grad_field;
+                    for (p, up) in u.iter_mut().enumerate() {
+                        let s = sol.sigma[p][i];
+                        for c in 0..3 {
+                            up[q][c] += s * (gq[c] - g0[c]);
+                        }
+                    }
+                }
+            }
+            (pts, u)
+        })
+        .collect();
+    let points = per_element.iter().map(|(p, _)| *p).collect();
+    let velocity = (0..np)
+        .map(|p| per_element.iter().map(|(_, u)| u[p]).collect())
+        .collect();
+    Ok(GaussVelocities { points, velocity })
+}
+
+/// Panel Gauss points and the disturbance velocity there ([`velocity_at_gauss_points`]).
+#[derive(Debug, Clone)]
+pub struct GaussVelocities {
+    /// Per full element: 4 × (point, weight); the weights sum to the panel area.
+    pub points: Vec<[([f64; 3], f64); 4]>,
+    /// [problem][element][point].
+    pub velocity: Vec<Vec<[[C; 3]; 4]>>,
 }
 
 /// The disturbance potential and its gradient at field points `points_m` (in

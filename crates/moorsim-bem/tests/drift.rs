@@ -212,3 +212,67 @@ fn fixed_box_far_and_near_field_drift_on_an_edge_refined_mesh() {
         }
     }
 }
+
+/// Freely floating half ellipsoid 2 × 1 × 1 m (1024 panels, G at the centre of
+/// buoyancy, radii of gyration 0.6 / 0.9 / 0.9 m) near its heave and pitch
+/// resonances, headings 180° and 135°: near field (velocity terms at the panel
+/// Gauss points, the default) against far field within the 5 % for
+/// F_x, F_y; measured ≤ 2.8 %. With the centroid values the same cases were
+/// 9–17 % apart and converged only like h (docs/validation/bem.md). The yaw
+/// moment is printed (8–10 % here, 5–6 % at 2304 panels).
+#[test]
+fn free_ellipsoid_far_and_near_field_drift_near_resonance() {
+    let body = ellipsoid([0.0; 3], 64);
+    let vol = 2.0 / 3.0 * std::f64::consts::PI * 2.0;
+    let mass = RHO * vol;
+    let zg = -3.0 / 8.0;
+    for omega in [3.0, 3.3, 4.0] {
+        let mut s = spec(omega, vec![180.0, 135.0]);
+        let mut m = [[0.0; 6]; 6];
+        for (i, row) in m.iter_mut().enumerate().take(3) {
+            row[i] = mass;
+        }
+        m[0][4] = mass * zg;
+        m[4][0] = mass * zg;
+        m[1][3] = -mass * zg;
+        m[3][1] = -mass * zg;
+        m[3][3] = mass * (0.36 + zg * zg);
+        m[4][4] = mass * (0.81 + zg * zg);
+        m[5][5] = mass * 0.81;
+        s.mass_matrix = m;
+        let pi = std::f64::consts::PI;
+        s.hydrostatic_stiffness[2][2] = RHO * G * pi * 2.0;
+        s.hydrostatic_stiffness[3][3] = RHO * G * pi * 2.0 / 4.0;
+        s.hydrostatic_stiffness[4][4] = RHO * G * pi * 8.0 / 4.0;
+        s.external_stiffness[5][5] = 1.0;
+        s.cog_m = [0.0, 0.0, zg];
+        s.near_field_drift = true;
+        let r = solve_frequency(&body, &s, omega).expect("solve");
+        let (ff, nf) = (r.drift_far_field.expect("far"), r.drift_near_field.expect("near"));
+        for (ib, h) in [180.0, 135.0].iter().enumerate() {
+            println!(
+                "free ellipsoid ω {omega} heading {h}: heave {:.3} pitch {:.3}; F_x far {:.5e} near {:.5e} | F_y far {:.5e} near {:.5e} | M_z far {:.5e} near {:.5e}",
+                r.rao[ib][2].norm(),
+                r.rao[ib][4].norm(),
+                ff[ib][0],
+                nf[ib][0],
+                ff[ib][1],
+                nf[ib][1],
+                ff[ib][5],
+                nf[ib][5]
+            );
+            let scale = ff[ib][0].hypot(ff[ib][1]);
+            for k in [0, 1] {
+                if ff[ib][k].abs() > 0.1 * scale {
+                    let rel = (nf[ib][k] - ff[ib][k]).abs() / ff[ib][k].abs();
+                    assert!(
+                        rel < 0.05,
+                        "ω {omega} heading {h} dof {k}: far {} near {}",
+                        ff[ib][k],
+                        nf[ib][k]
+                    );
+                }
+            }
+        }
+    }
+}

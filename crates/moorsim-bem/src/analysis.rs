@@ -383,20 +383,13 @@ pub fn solve_frequency_with_field(
         .collect();
     let mut b_far = [[0.0; 6]; 6];
     let dth = 2.0 * PI / KOCHIN_SAMPLES as f64;
-    // energy flux factor: K/(4π) in deep water; in depth h (far field of John's
-    // series, docs/theory/bem.md) κ² I_z/(2π), κ = k₀²/((k₀²−K²)h + K),
-    // I_z = ∫ cosh² k₀(z+h)/cosh² k₀h dz = (2k₀h + sinh 2k₀h)/(4k₀ cosh² k₀h)
-    let flux = match depth {
-        None => k / (4.0 * PI),
-        Some(h) => {
-            let kappa = k * k / ((k * k - k_inf * k_inf) * h + k_inf);
-            let eh = (-2.0 * k * h).exp();
-            // (2k₀h + sinh 2k₀h)/(4k₀ cosh² k₀h) = (2k₀h·4e^{−2k₀h}/(1+e^{−2k₀h})² + 2(1−e^{−2k₀h})/(1+e^{−2k₀h}))/(4k₀)
-            let iz =
-                (8.0 * k * h * eh / ((1.0 + eh) * (1.0 + eh)) + 2.0 * (1.0 - eh) / (1.0 + eh)) / (4.0 * k);
-            kappa * kappa * iz / (2.0 * PI)
-        }
+    // far-field constants of the Kochin functions (docs/theory/bem.md §5b): the
+    // energy flux per |H|² is ρω·2c_s, c_s = K/8π deep, κ² I_z/4π in depth h
+    let far = match depth {
+        None => drift::FarFieldConstants::deep(k),
+        Some(h) => drift::FarFieldConstants::finite(k, k_inf, h),
     };
+    let flux = 2.0 * far.scattered;
     for i in 0..6 {
         for j in 0..6 {
             let s: f64 = (0..KOCHIN_SAMPLES)
@@ -502,30 +495,9 @@ pub fn solve_frequency_with_field(
                     .map(|t| kd[(t, 6 + ib)] + (0..6).map(|j| iw * xi[j] * kd[(t, j)]).sum::<C>())
                     .collect();
                 let hd_beta = kochin_d_beta[ib];
-                match depth {
-                    None => {
-                        let mut f =
-                            drift::far_field_deep(&kochin_total[ib], kochin_beta[ib], beta, rho, omega, k);
-                        f[5] = drift::far_field_yaw_deep(
-                            &kochin_total[ib],
-                            &hd,
-                            hd_beta,
-                            rho,
-                            omega,
-                            k,
-                            water.g_m_s2,
-                        );
-                        f
-                    }
-                    Some(h) => {
-                        // finite depth: docs/theory/bem.md §5b
-                        let c = drift::FarFieldConstants::finite(k, k_inf, h);
-                        let mut f =
-                            drift::far_field(&kochin_total[ib], kochin_beta[ib], beta, rho, omega, g, &c);
-                        f[5] = drift::far_field_yaw(&kochin_total[ib], &hd, hd_beta, rho, omega, g, &c);
-                        f
-                    }
-                }
+                let mut f = drift::far_field(&kochin_total[ib], kochin_beta[ib], beta, rho, omega, g, &far);
+                f[5] = drift::far_field_yaw(&kochin_total[ib], &hd, hd_beta, rho, omega, g, &far);
+                f
             })
             .collect()
     });

@@ -2,7 +2,7 @@
 //!
 //! **Far field** (momentum conservation; Maruo 1960, Newman 1967), deep
 //! water, from the Kochin function H(θ) of the total disturbance (diffraction
-//! plus radiation by the body motion, [`crate::solver::kochin_deep`]):
+//! plus radiation by the body motion, [`crate::solver::KochinOperator`]):
 //!
 //! ```text
 //! F_x = −(ρK²/8π) ∫₀^{2π} |H(θ)|² cos θ dθ − (ρω/2) Re H(β) cos β,
@@ -88,53 +88,6 @@ use crate::rankine::{cross, norm, sub};
 
 type C = Complex64;
 
-/// Far-field drift [F_x, F_y, NaN, NaN, NaN, NaN] (the yaw moment from
-/// [`far_field_yaw_deep`] is filled in by the caller) from the Kochin function of
-/// the total disturbance sampled uniformly on [0, 2π) and its value at β.
-pub fn far_field_deep(h: &[C], h_beta: C, beta_rad: f64, rho: f64, omega: f64, k: f64) -> [f64; 6] {
-    let n = h.len();
-    let dth = 2.0 * PI / n as f64;
-    let (mut sx, mut sy) = (0.0, 0.0);
-    for (i, v) in h.iter().enumerate() {
-        let t = i as f64 * dth;
-        let m = v.norm_sqr();
-        sx += m * t.cos();
-        sy += m * t.sin();
-    }
-    let c = rho * k * k / (8.0 * PI) * dth;
-    let (sb, cb) = beta_rad.sin_cos();
-    let fx = -c * sx - 0.5 * rho * omega * h_beta.re * cb;
-    let fy = -c * sy - 0.5 * rho * omega * h_beta.re * sb;
-    [fx, fy, f64::NAN, f64::NAN, f64::NAN, f64::NAN]
-}
-
-/// Far-field (angular momentum flux) mean yaw moment per unit amplitude²,
-/// from H, H′ = dH/dθ sampled uniformly on [0, 2π) and H′(β):
-/// M_z = (ρK/8π) Im ∫₀^{2π} H′ H* dθ + (ρg/2ω) Im H′(β) (module docs).
-pub fn far_field_yaw_deep(
-    h: &[C],
-    h_prime: &[C],
-    h_prime_beta: C,
-    rho: f64,
-    omega: f64,
-    k: f64,
-    g: f64,
-) -> f64 {
-    let n = h.len();
-    let s: f64 = h.iter().zip(h_prime).map(|(a, d)| (d * a.conj()).im).sum::<f64>() * 2.0 * PI / n as f64;
-    rho * k / (8.0 * PI) * s + 0.5 * rho * g / omega * h_prime_beta.im
-}
-
-/// The optical-theorem residual (ρωK/8π)∫|H|² + (ρg/2)Re H(β) (power, W per
-/// unit amplitude²): zero for a body that absorbs no energy.
-pub fn energy_residual(h: &[C], h_beta: C, rho: f64, omega: f64, k: f64, g: f64) -> (f64, f64) {
-    let n = h.len();
-    let s: f64 = h.iter().map(|v| v.norm_sqr()).sum::<f64>() * 2.0 * PI / n as f64;
-    let scattered = rho * omega * k / (8.0 * PI) * s;
-    let interference = 0.5 * rho * g * h_beta.re;
-    (scattered, interference)
-}
-
 /// Far-field constants of the Kochin function in any depth (docs/theory/bem.md
 /// §5b). With the far field of a source distribution
 /// φ ~ (iκ/2) √(2/(πk₀R)) e^{iπ/4} f(z) e^{−ik₀R} H(θ), f(z) = cosh k₀(z+h)/cosh k₀h
@@ -183,7 +136,9 @@ impl FarFieldConstants {
 /// Far-field drift in any depth, [F_x, F_y, NaN, NaN, NaN, NaN] per unit
 /// amplitude² (the yaw moment from [`far_field_yaw`]):
 /// F = −ρk c_s ∫|H|² (cos θ, sin θ) dθ − (ρgk c_i/ω) Re H(β) (cos β, sin β)
-/// (docs/theory/bem.md §5b; equals [`far_field_deep`] with the deep constants).
+///
+/// (docs/theory/bem.md §5b; [`FarFieldConstants::deep`] gives the deep-water
+/// formula of the module docs).
 pub fn far_field(
     h: &[C],
     h_beta: C,
@@ -217,8 +172,8 @@ pub fn far_field(
 }
 
 /// Far-field mean yaw moment in any depth:
-/// M_z = ρ c_s Im ∫ H′H* dθ + (ρg c_i/ω) Im H′(β) (equals [`far_field_yaw_deep`]
-/// with the deep constants).
+/// M_z = ρ c_s Im ∫ H′H* dθ + (ρg c_i/ω) Im H′(β) (deep water with
+/// [`FarFieldConstants::deep`]).
 pub fn far_field_yaw(
     h: &[C],
     h_prime: &[C],

@@ -7,7 +7,7 @@
 //! quadrature accuracy at any radius (asserted 0.1 % of |F|; measured ≤ 1e-5) —
 //! an independent check of the far-field formulas, yaw included. The near field
 //! evaluates the body-surface pressure of the same solution and differs by its
-//! discretisation error (printed; box yaw −26 % here, docs/validation/bem.md).
+//! discretisation error (printed; box yaw −22 % here, docs/validation/bem.md).
 
 use moorsim_bem::analysis::{AnalysisSpec, control_surface_drift, solve_frequency};
 use moorsim_bem::control_surface::ControlSurface;

@@ -173,8 +173,10 @@ fn fixed_cylinder_far_and_near_field_drift() {
 /// with both symmetry planes). The box's sharp edges make the near field's
 /// velocity-squared term converge slowly: with uniform panels the beam-sea
 /// F_y is +5.4 % at 900 and +7.1 % at 4000 panels at this frequency, and
-/// +16 %/+14 % at ω = 0.8 (docs/validation/bem.md). The yaw moment at 135° is
-/// printed, not asserted: −18.6 % here (−26 % at 3600 panels), still converging.
+/// +16 %/+14 % at ω = 0.8 (docs/validation/bem.md). Measured (Gauss-point
+/// near field): −0.42 / +0.07 / +1.70 / +0.44 %. The yaw moment at 135° is
+/// printed, not asserted: −16.4 % here (−18.6 % with the centroid rule), still
+/// converging.
 #[test]
 fn fixed_box_far_and_near_field_drift_on_an_edge_refined_mesh() {
     use moorsim_mesh::generators::{Spacing, box_barge_spaced};

@@ -454,13 +454,7 @@ pub fn solve_frequency_with_field(
     let mut kochin_total = Vec::with_capacity(nb);
     for (ib, xi) in rao.iter().enumerate() {
         let h: Vec<C> = (0..KOCHIN_SAMPLES)
-            .map(|t| {
-                let mut v = kochin[(t, 6 + ib)];
-                for j in 0..6 {
-                    v += C::new(0.0, omega) * xi[j] * h_rad[j][t];
-                }
-                v
-            })
+            .map(|t| disturbance(omega, xi, ib, |p| kochin[(t, p)]))
             .collect();
         kochin_total.push(h);
     }
@@ -469,12 +463,7 @@ pub fn solve_frequency_with_field(
         let betas: Vec<f64> = spec.headings_deg.iter().map(|b| b.to_radians()).collect();
         let h = KochinOperator::new(body, k, depth, &betas, with_dipole, derivative).apply(&sol);
         (0..nb)
-            .map(|ib| {
-                h[(ib, 6 + ib)]
-                    + (0..6)
-                        .map(|j| C::new(0.0, omega) * rao[ib][j] * h[(ib, j)])
-                        .sum::<C>()
-            })
+            .map(|ib| disturbance(omega, &rao[ib], ib, |p| h[(ib, p)]))
             .collect()
     };
     let kochin_beta = at_beta(false);
@@ -490,9 +479,8 @@ pub fn solve_frequency_with_field(
             .map(|(ib, b)| {
                 let beta = b.to_radians();
                 let xi = &rao[ib];
-                let iw = C::new(0.0, omega);
                 let hd: Vec<C> = (0..KOCHIN_SAMPLES)
-                    .map(|t| kd[(t, 6 + ib)] + (0..6).map(|j| iw * xi[j] * kd[(t, j)]).sum::<C>())
+                    .map(|t| disturbance(omega, xi, ib, |p| kd[(t, p)]))
                     .collect();
                 let hd_beta = kochin_d_beta[ib];
                 let mut f = drift::far_field(&kochin_total[ib], kochin_beta[ib], beta, rho, omega, g, &far);
@@ -524,11 +512,7 @@ pub fn solve_frequency_with_field(
                                 None => incident_deep(omega, k, g, beta, x).0,
                                 Some(h) => crate::solver::incident_finite(omega, k, h, g, beta, x).0,
                             };
-                            let mut p = incident + wl_phi[6 + ib][q];
-                            for j in 0..6 {
-                                p += C::new(0.0, omega) * rao[ib][j] * wl_phi[j][q];
-                            }
-                            p
+                            incident + disturbance(omega, &rao[ib], ib, |p| wl_phi[p][q])
                         })
                         .collect();
                     // first-order fluid force: M ẍ less the external spring and damper forces
@@ -550,24 +534,12 @@ pub fn solve_frequency_with_field(
                         cog_m: spec.cog_m,
                     };
                     // total velocity: incident + diffraction + Σ iωξ_j radiation
-                    let iw = C::new(0.0, omega);
                     let incident_at = |x: [f64; 3]| match depth {
                         None => incident_deep(omega, k, g, beta, x).1,
                         Some(h) => crate::solver::incident_finite(omega, k, h, g, beta, x).1,
                     };
                     let combine = |inc: [C; 3], v: &dyn Fn(usize) -> [C; 3]| -> [C; 3] {
-                        let mut u = inc;
-                        let d = v(6 + ib);
-                        for c in 0..3 {
-                            u[c] += d[c];
-                        }
-                        for (m, r) in xi.iter().enumerate() {
-                            let vm = v(m);
-                            for c in 0..3 {
-                                u[c] += iw * r * vm[c];
-                            }
-                        }
-                        u
+                        std::array::from_fn(|c| inc[c] + disturbance(omega, xi, ib, |p| v(p)[c]))
                     };
                     match gauss_velocities.as_ref() {
                         Some(gv) => {
@@ -662,7 +634,6 @@ pub fn control_surface_drift(
         &solved.field.sigma,
     );
     let (g, k) = (spec.water.g_m_s2, omega * omega / spec.water.g_m_s2);
-    let iw = C::new(0.0, omega);
     let out = spec
         .headings_deg
         .iter()
@@ -674,29 +645,18 @@ pub fn control_surface_drift(
                 .iter()
                 .enumerate()
                 .map(|(q, &x)| {
-                    let (mut phi, mut v) = incident_deep(omega, k, g, beta, x);
-                    let d = fields[6 + ib][q];
-                    phi += d.0;
-                    for c in 0..3 {
-                        v[c] += d.1[c];
-                    }
-                    for j in 0..6 {
-                        let r = fields[j][q];
-                        phi += iw * xi[j] * r.0;
-                        for c in 0..3 {
-                            v[c] += iw * xi[j] * r.1[c];
-                        }
-                    }
-                    (phi, v)
+                    let (phi, v) = incident_deep(omega, k, g, beta, x);
+                    (
+                        phi + disturbance(omega, xi, ib, |p| fields[p][q].0),
+                        std::array::from_fn(|c| v[c] + disturbance(omega, xi, ib, |p| fields[p][q].1[c])),
+                    )
                 })
                 .collect();
             let wl_total: Vec<C> = xw
                 .iter()
                 .enumerate()
                 .map(|(q, &x)| {
-                    incident_deep(omega, k, g, beta, x).0
-                        + wl[6 + ib][q]
-                        + (0..6).map(|j| iw * xi[j] * wl[j][q]).sum::<C>()
+                    incident_deep(omega, k, g, beta, x).0 + disturbance(omega, xi, ib, |p| wl[p][q])
                 })
                 .collect();
             crate::control_surface::mean_drift(
@@ -711,6 +671,13 @@ pub fn control_surface_drift(
         })
         .collect();
     Ok(out)
+}
+
+/// The total disturbance of heading `ib` from the values `v(p)` of the
+/// problems p (the 6 radiation problems, then the diffraction problems):
+/// diffraction + Σ_j iωξ_j · radiation_j.
+fn disturbance(omega: f64, xi: &[C; 6], ib: usize, v: impl Fn(usize) -> C) -> C {
+    v(6 + ib) + (0..6).map(|j| C::new(0.0, omega) * xi[j] * v(j)).sum::<C>()
 }
 
 /// Solve a 6×6 complex system by Gaussian elimination with partial pivoting.

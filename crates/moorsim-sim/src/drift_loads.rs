@@ -60,31 +60,22 @@ impl RegularDrift {
     ) -> Result<RegularDrift> {
         moorsim_core::error::require_positive("wave amplitude (m)", amplitude_m)?;
         moorsim_core::error::require_positive("wave frequency (rad/s)", omega_rad_s)?;
-        let n = 360;
-        let x: Vec<f64> = (0..n).map(|i| i as f64 * 2.0 * PI / n as f64).collect();
-        let mut splines = Vec::new();
-        for mode in DriftMode::ALL {
-            let y = x
-                .iter()
-                .map(|&h| amplitude_m * amplitude_m * qtf.value(mode, omega_rad_s, Heading::from_radians(h)))
-                .collect();
-            splines.push(PeriodicSpline::new(x.clone(), y, 2.0 * PI, "regular-wave drift")?);
-        }
-        let [a, b, c]: [PeriodicSpline; 3] = splines.try_into().expect("three");
+        let modes = DriftMode::ALL;
+        let splines = heading_splines("regular-wave drift", |h| {
+            std::array::from_fn(|k| {
+                amplitude_m * amplitude_m * qtf.value(modes[k], omega_rad_s, Heading::from_radians(h))
+            })
+        })?;
         Ok(RegularDrift {
             direction_rad,
-            splines: [a, b, c],
+            splines,
         })
     }
 
     /// Mean drift [X1, X2, X6] at heading ψ.
     pub fn mean(&self, heading_rad: f64) -> [f64; 3] {
         let r = self.direction_rad - heading_rad;
-        [
-            self.splines[0].eval(r),
-            self.splines[1].eval(r),
-            self.splines[2].eval(r),
-        ]
+        std::array::from_fn(|k| self.splines[k].eval(r))
     }
 }
 
@@ -105,6 +96,25 @@ impl Default for DriftFan {
             step_rad: 5f64.to_radians(),
         }
     }
+}
+
+/// [X1, X2, X6] of `values(ψ_r)` on a 1° grid of the relative heading as
+/// periodic splines (`what` names the data in errors).
+fn heading_splines(what: &str, values: impl Fn(f64) -> [f64; 3]) -> Result<[PeriodicSpline; 3]> {
+    let n = 360;
+    let x: Vec<f64> = (0..n).map(|i| i as f64 * 2.0 * PI / n as f64).collect();
+    let v: Vec<[f64; 3]> = x.iter().map(|&h| values(h)).collect();
+    let mut splines = Vec::with_capacity(3);
+    for k in 0..3 {
+        splines.push(PeriodicSpline::new(
+            x.clone(),
+            v.iter().map(|m| m[k]).collect(),
+            2.0 * PI,
+            what,
+        )?);
+    }
+    let [a, b, c]: [PeriodicSpline; 3] = splines.try_into().expect("three splines");
+    Ok([a, b, c])
 }
 
 /// Slowly varying drift records for irregular waves.
@@ -135,33 +145,17 @@ pub struct MeanDrift {
 impl MeanDrift {
     /// From the QTF and the wave components travelling towards `direction_rad`.
     pub fn new(qtf: &DiagonalQtf, components: &WaveComponents, direction_rad: f64) -> Result<MeanDrift> {
-        let n = 360;
-        let x: Vec<f64> = (0..n).map(|i| i as f64 * 2.0 * PI / n as f64).collect();
-        let means: Vec<[f64; 3]> = x.iter().map(|&h| mean_drift(qtf, components, h)).collect();
-        let mut splines = Vec::new();
-        for k in 0..3 {
-            splines.push(PeriodicSpline::new(
-                x.clone(),
-                means.iter().map(|m| m[k]).collect(),
-                2.0 * PI,
-                "mean drift",
-            )?);
-        }
-        let [a, b, c]: [PeriodicSpline; 3] = splines.try_into().expect("three");
+        let splines = heading_splines("mean drift", |h| mean_drift(qtf, components, h))?;
         Ok(MeanDrift {
             direction_rad,
-            splines: [a, b, c],
+            splines,
         })
     }
 
     /// Mean drift [X1, X2, X6] at heading ψ.
     pub fn mean(&self, heading_rad: f64) -> [f64; 3] {
         let r = self.direction_rad - heading_rad;
-        [
-            self.splines[0].eval(r),
-            self.splines[1].eval(r),
-            self.splines[2].eval(r),
-        ]
+        std::array::from_fn(|k| self.splines[k].eval(r))
     }
 }
 

@@ -10,6 +10,7 @@ mod examples;
 mod output;
 mod plot;
 mod progress;
+mod resources;
 mod run;
 
 use std::path::PathBuf;
@@ -40,6 +41,10 @@ enum Command {
         /// Output directory (default: CASE-out/ beside the case, or NAME-out/ for an example).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Refuse a run whose estimated memory exceeds this (e.g. 16G, 512M;
+        /// default: the memory available on this machine).
+        #[arg(long, value_name = "SIZE")]
+        max_memory: Option<String>,
     },
     /// List the bundled examples.
     Examples,
@@ -53,7 +58,12 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { case, example, out } => run::run(case, example, out),
+        Command::Run {
+            case,
+            example,
+            out,
+            max_memory,
+        } => run::run(case, example, out, max_memory.as_deref()),
         Command::Examples => run::list_examples(),
         Command::Example { name } => run::print_example(&name),
     };

@@ -64,7 +64,6 @@ fn hemisphere_summary_and_files() {
         "hydrostatics",
         "panel_count",
         "lid_panel_count",
-        "solve_seconds",
     ] {
         assert!(!b[k].is_null(), "missing summary key {k}");
     }

@@ -693,6 +693,57 @@ fn default_radial() -> usize {
 }
 
 impl MeshGenerator {
+    /// An upper bound of the number of panels the generator makes on the
+    /// full body (before a symmetry plane halves it), from its counts alone,
+    /// so that a size that no machine could solve is refused before the mesh
+    /// is built; None when the product overflows.
+    pub fn panel_count(&self) -> Option<u64> {
+        let n = |v: usize| u64::try_from(v).ok();
+        match self {
+            MeshGenerator::Box {
+                panels_along,
+                panels_across,
+                panels_depth,
+                ..
+            } => {
+                let (a, b, d) = (n(*panels_along)?, n(*panels_across)?, n(*panels_depth)?);
+                // bottom + two sides + two ends
+                a.checked_mul(b)?
+                    .checked_add(a.checked_mul(d)?.checked_mul(2)?)?
+                    .checked_add(b.checked_mul(d)?.checked_mul(2)?)
+            }
+            MeshGenerator::Cylinder {
+                panels_around,
+                panels_radial,
+                panels_depth,
+                ..
+            } => n(*panels_around)?.checked_mul(n(*panels_depth)?.checked_add(n(*panels_radial)?)?),
+            MeshGenerator::Sphere {
+                panels_around,
+                panels_polar,
+                ..
+            }
+            | MeshGenerator::Hemisphere {
+                panels_around,
+                panels_polar,
+                ..
+            } => n(*panels_around)?.checked_mul(n(*panels_polar)?),
+            MeshGenerator::Wigley {
+                panels_along,
+                panels_depth,
+                ..
+            } => n(*panels_along)?.checked_mul(n(*panels_depth)?)?.checked_mul(2),
+            MeshGenerator::Offsets {
+                panels_along,
+                panels_girth,
+                ..
+            } => n(*panels_along)?
+                .checked_add(2)?
+                .checked_mul(n(*panels_girth)?)?
+                .checked_mul(2),
+        }
+    }
+
     /// Build the mesh. The `offsets` generator needs its table: use
     /// [`MeshGenerator::build_with`] for it (this returns an error).
     pub fn build(&self) -> Result<Mesh> {

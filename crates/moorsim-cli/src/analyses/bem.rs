@@ -4,7 +4,6 @@
 //! tables and plots. Summary keys: issue 4 §3 (`docs/theory/bem.md`).
 
 use std::path::Path;
-use std::time::Instant;
 
 use anyhow::{Result, bail};
 use serde_json::{Map, Value, json};
@@ -21,6 +20,7 @@ use crate::case::schema_bem::{BemSpec, MeshSpec, OmegaSpec};
 use crate::case::{Case, LoadCase};
 use crate::output::{write_columns, write_json};
 use crate::plot::{LinePlot, Series};
+use crate::resources;
 
 const DOF: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
 
@@ -41,13 +41,13 @@ fn load_mesh(case: &Case, lc: &LoadCase) -> Result<Mesh> {
                 case,
                 lc,
                 "body.mesh",
-                read_mesh(file.text.as_bytes(), &file.display_name, None),
+                read_mesh(&file.bytes, &file.display_name, None),
             )?
         }
         MeshSpec::Generator(generator) => {
             let read = |p: &str| -> moorsim_core::Result<String> {
                 case.read(lc, "body.mesh.offsets", p)
-                    .map(|f| f.text)
+                    .and_then(|f| f.text().map(str::to_string))
                     .map_err(|e| moorsim_core::Error::invalid("offsets", format!("{e:#}")))
             };
             at(case, lc, "body.mesh", generator.build_with(read))?
@@ -60,6 +60,9 @@ fn load_mesh(case: &Case, lc: &LoadCase) -> Result<Mesh> {
         };
         mesh = at(case, lc, "body.yz_symmetry", mesh.symmetric_part(symmetry))?;
     }
+    if body.clip_at_free_surface {
+        mesh = mesh.clip_at_free_surface();
+    }
     // In finite depth a bottom-mounted body's mesh may be open on the sea bed.
     let options = moorsim_mesh::CheckOptions {
         sea_floor_z_m: match build::water(case, lc)?.depth {
@@ -68,7 +71,18 @@ fn load_mesh(case: &Case, lc: &LoadCase) -> Result<Mesh> {
         },
         ..Default::default()
     };
-    at(case, lc, "body.mesh", mesh.check_with(&options).map(|_| ()))?;
+    at(case, lc, "body.mesh", mesh.check_with(&options).map(|_| ())).map_err(|e| {
+        // The mesh library names its own remedy; say it in the case's words.
+        let text = format!("{e:#}");
+        if text.contains("above the free surface") {
+            anyhow::anyhow!(
+                "{}; or set `clip_at_free_surface = true` under [body] to cut the mesh at z = 0",
+                text.split("; clip them with").next().unwrap_or(&text)
+            )
+        } else {
+            e
+        }
+    })?;
     Ok(mesh)
 }
 
@@ -181,12 +195,17 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
     )?;
     // lid
     let n_full = mesh.n_panels_full();
+    resources::check_bem_panels(case, lc, n_full)?;
     let lid = if spec.irregular_frequency_removal {
         let size = match spec.lid_panel_size_m {
             Some(s) => positive(case, lc, &format!("{key}.lid_panel_size_m"), s)?,
             None => (mesh.area_m2() * mesh.symmetry.image_count() as f64 / n_full as f64).sqrt(),
         };
         let z_lid = -1e-3 * mesh.bounding_size_m();
+        // At most (the body's size / panel size)² lid panels: refuse a lid
+        // too fine to solve before it is built.
+        let lid_bound = (mesh.bounding_size_m() / size).powi(2).min(1e12) as usize;
+        resources::check_bem_panels(case, lc, n_full.saturating_add(lid_bound))?;
         Some(at(
             case,
             lc,
@@ -221,9 +240,12 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         limits: spec.limits.unwrap_or(true),
         settings,
     };
-    let t0 = Instant::now();
-    let result = at(case, lc, key, run_bem(&body, &aspec, &lc.name, |_, _| {}))?;
-    let solve_seconds = t0.elapsed().as_secs_f64();
+    let result = at(
+        case,
+        lc,
+        key,
+        run_bem(&body, &aspec, &lc.name, crate::progress::detail),
+    )?;
     let db = &result.db;
 
     // files
@@ -461,7 +483,6 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
     );
     s.insert("panel_count".into(), json!(n_full));
     s.insert("lid_panel_count".into(), json!(body.n_lid * body.images.len()));
-    s.insert("solve_seconds".into(), json!(solve_seconds));
     write_json(&dir.join("bem_summary.json"), &Value::Object(s.clone()))?;
     Ok(Value::Object(s))
 }

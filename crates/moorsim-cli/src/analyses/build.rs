@@ -4,7 +4,7 @@
 use anyhow::{Result, bail};
 
 use moorsim_core::interp::{Extrapolation, Interpolation, Table1d};
-use moorsim_core::table_io::parse_numeric_table;
+use moorsim_core::table_io::{NumericTable, parse_numeric_table};
 use moorsim_core::{Water, WaterDepth};
 use moorsim_waves::spectrum::{
     Jonswap, OchiHubble, OchiHubbleComponent, PiersonMoskowitz, Spectrum, TabulatedSpectrum, WavePeriod,
@@ -15,22 +15,94 @@ use crate::case::{Case, LoadCase};
 
 /// Turn a library error about `key` into a located case error.
 pub fn at<T>(case: &Case, lc: &LoadCase, key: &str, r: moorsim_core::Result<T>) -> Result<T> {
-    r.map_err(|e| match &e {
+    r.map_err(|e| located(case, lc, key, e))
+}
+
+/// The case error for a library error `e` about `key`.
+fn located(case: &Case, lc: &LoadCase, key: &str, e: moorsim_core::Error) -> anyhow::Error {
+    match &e {
         moorsim_core::Error::InvalidInput { what, reason } => {
-            // A library names the quantity by its short key: resolve it under `key`.
-            let path = if key.ends_with(what.as_str()) || what.contains('.') {
-                if what.contains('.') {
-                    what.clone()
-                } else {
-                    key.to_string()
-                }
+            // A library names the quantity by its short key (resolved under
+            // `key`), by a full case key path, or by a file or a quantity.
+            if is_case_key_path(what) {
+                case.key_error(lc, what, reason)
+            } else if key.ends_with(what.as_str()) {
+                case.key_error(lc, key, reason)
+            } else if is_short_key(what) {
+                case.key_error(lc, &format!("{key}.{what}"), reason)
             } else {
-                format!("{key}.{what}")
-            };
-            case.key_error(lc, &path, reason)
+                case.key_error(lc, key, format!("{what}: {reason}"))
+            }
         }
         _ => case.key_error(lc, key, e),
+    }
+}
+
+/// Like [`at`] for an error about the rows of `table` (a CSV named under
+/// `key`): a row or point number in the message is turned into the line of
+/// the file it came from.
+pub fn at_table<T>(
+    case: &Case,
+    lc: &LoadCase,
+    key: &str,
+    table: &NumericTable,
+    r: moorsim_core::Result<T>,
+) -> Result<T> {
+    r.map_err(|e| match &e {
+        moorsim_core::Error::InvalidInput { what, reason } => {
+            let line = row_number(reason).and_then(|n| table.lines.get(n.checked_sub(1)?));
+            let place = match line {
+                Some(l) => format!("{}:{l}", table.source_name),
+                None => table.source_name.clone(),
+            };
+            let what = if *what == table.source_name || what.is_empty() {
+                String::new()
+            } else {
+                format!("{what}: ")
+            };
+            case.key_error(lc, key, format!("{place}: {what}{reason}"))
+        }
+        _ => located(case, lc, key, e),
     })
+}
+
+/// The first "point N" or "row N" (1-based) in a message.
+fn row_number(reason: &str) -> Option<usize> {
+    ["point ", "row "].iter().find_map(|word| {
+        let rest = &reason[reason.find(word)? + word.len()..];
+        let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
+        digits.parse().ok()
+    })
+}
+
+/// The top-level tables and keys of a case file.
+const CASE_ROOTS: [&str; 11] = [
+    "title",
+    "description",
+    "vessel",
+    "body",
+    "hull",
+    "structure",
+    "environment",
+    "mooring",
+    "damping",
+    "drift",
+    "analysis",
+];
+
+/// A word made of what a TOML bare key or an index may hold.
+fn is_short_key(s: &str) -> bool {
+    !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || "_[]".contains(c))
+}
+
+/// `environment.waves.hs_m`, `mooring.hawser[0].length_m`: a dotted path
+/// that starts at a case-file root (not a file name such as `data/x.csv`).
+fn is_case_key_path(s: &str) -> bool {
+    let mut parts = s.split('.');
+    let root = parts.next().unwrap_or("");
+    s.contains('.')
+        && CASE_ROOTS.contains(&root.split('[').next().unwrap_or(""))
+        && s.split('.').all(is_short_key)
 }
 
 /// A positive number, or a located error.
@@ -148,9 +220,15 @@ pub fn spectrum(case: &Case, lc: &LoadCase, w: &WavesSpec) -> Result<Spectrum> {
                 case,
                 lc,
                 &key,
-                parse_numeric_table(&file.text, &file.display_name),
+                parse_numeric_table(file.text()?, &file.display_name),
             )?;
-            Spectrum::Table(at(case, lc, &key, TabulatedSpectrum::from_numeric_table(&table))?)
+            Spectrum::Table(at_table(
+                case,
+                lc,
+                &key,
+                &table,
+                TabulatedSpectrum::from_numeric_table(&table),
+            )?)
         }
     };
     Ok(spectrum)
@@ -170,7 +248,7 @@ pub fn vessel(case: &Case, lc: &LoadCase) -> Result<Option<VesselParticularsPart
         (None, Some(_)) => bail!(case.key_error(lc, "vessel.loading_condition", "needs a vessel `file`")),
         (Some(path), Some(name)) => {
             let file = case.read(lc, "vessel.file", path)?;
-            let parsed: VesselFile = toml::from_str(&file.text).map_err(|e| {
+            let parsed: VesselFile = toml::from_str(file.text()?).map_err(|e| {
                 case.key_error(
                     lc,
                     "vessel.file",
@@ -228,12 +306,18 @@ pub fn two_column_table(
     extrapolation: Extrapolation,
 ) -> Result<Table1d> {
     let file = case.read(lc, key, path)?;
-    let table = at(case, lc, key, parse_numeric_table(&file.text, &file.display_name))?;
-    at(case, lc, key, table.require_columns(2, meaning))?;
-    at(
+    let table = at(
         case,
         lc,
         key,
+        parse_numeric_table(file.text()?, &file.display_name),
+    )?;
+    at(case, lc, key, table.require_columns(2, meaning))?;
+    at_table(
+        case,
+        lc,
+        key,
+        &table,
         Table1d::new(
             table.column(0),
             table.column(1),
@@ -414,7 +498,7 @@ pub fn surge_drift(case: &Case, lc: &LoadCase, water: &Water, waves: &WavesSpec)
                 case,
                 lc,
                 "drift.qtf",
-                DiagonalQtf::from_csv_str(&file.text, &file.display_name, QtfCsvOptions::default()),
+                DiagonalQtf::from_csv_str(file.text()?, &file.display_name, QtfCsvOptions::default()),
             )?)
         }
         None => None,
@@ -426,7 +510,7 @@ pub fn surge_drift(case: &Case, lc: &LoadCase, water: &Water, waves: &WavesSpec)
                 case,
                 lc,
                 "drift.full_qtf",
-                FullQtf::from_csv_str(&file.text, &file.display_name, 1.0),
+                FullQtf::from_csv_str(file.text()?, &file.display_name, 1.0),
             )?)
         }
         None => None,
@@ -451,7 +535,7 @@ pub fn surge_drift(case: &Case, lc: &LoadCase, water: &Water, waves: &WavesSpec)
                 lc,
                 "drift.damping_table",
                 DriftDampingTable::from_csv_str(
-                    &file.text,
+                    file.text()?,
                     &file.display_name,
                     1.0,
                     Interpolation::Linear,

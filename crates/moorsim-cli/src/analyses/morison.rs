@@ -104,7 +104,12 @@ fn structure(case: &Case, lc: &LoadCase, spec: &StructureSpec) -> Result<Structu
     if let Some(path) = &spec.members_csv {
         let key = "structure.members_csv";
         let file = case.read(lc, key, path)?;
-        let table = at(case, lc, key, parse_numeric_table(&file.text, &file.display_name))?;
+        let table = at(
+            case,
+            lc,
+            key,
+            parse_numeric_table(file.text()?, &file.display_name),
+        )?;
         at(
             case,
             lc,

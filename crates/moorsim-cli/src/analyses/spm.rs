@@ -112,7 +112,7 @@ fn angular_table(case: &Case, lc: &LoadCase, key: &str, path: &str) -> Result<An
         case,
         lc,
         key,
-        AngularCoefficients::from_csv_str(&file.text, &file.display_name),
+        AngularCoefficients::from_csv_str(file.text()?, &file.display_name),
     )
 }
 
@@ -227,7 +227,7 @@ fn diagonal_qtf(case: &Case, lc: &LoadCase) -> Result<(DiagonalQtf, QtfCompositi
         case,
         lc,
         "drift.qtf",
-        DiagonalQtf::from_csv_str(&file.text, &file.display_name, QtfCsvOptions::default()),
+        DiagonalQtf::from_csv_str(file.text()?, &file.display_name, QtfCsvOptions::default()),
     )?;
     let composition = match spec.composition {
         CompositionSpec::Newman => QtfComposition::Newman,
@@ -244,9 +244,28 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
     let ck = "vessel.coefficients";
     let loaded = co.loaded_draft_m.map(|t| (vessel.draft_m - 0.4 * t) / (0.6 * t));
     let q = co.draft_factor_q.or(loaded).unwrap_or(1.0);
+    if let moorsim_core::WaterDepth::Finite(h) = water.depth
+        && h <= vessel.draft_m
+    {
+        bail!(case.key_error(
+            lc,
+            "environment.water_depth_m",
+            format!(
+                "the water depth ({h} m) must be greater than the draft ({} m)",
+                vessel.draft_m
+            )
+        ));
+    }
+    let current_speed = lc
+        .spec
+        .environment
+        .current
+        .as_ref()
+        .map(|c| build::non_negative(case, lc, "environment.current.speed_m_s", c.speed_m_s))
+        .transpose()?;
     let current = match &lc.spec.environment.current {
-        Some(c) if c.speed_m_s > 0.0 => {
-            let speed = positive(case, lc, "environment.current.speed_m_s", c.speed_m_s)?;
+        Some(c) if current_speed > Some(0.0) => {
+            let speed = c.speed_m_s;
             let coefficients = match &co.current_table {
                 Some(p) => {
                     CurrentCoefficients::Table(angular_table(case, lc, &format!("{ck}.current_table"), p)?)
@@ -293,10 +312,17 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
         _ => None,
     };
     let v = build::vessel(case, lc)?.unwrap_or_default();
+    let wind_speed = lc
+        .spec
+        .environment
+        .wind
+        .as_ref()
+        .map(|w| build::non_negative(case, lc, "environment.wind.speed_m_s", w.speed_m_s))
+        .transpose()?;
     let wind = match &lc.spec.environment.wind {
-        Some(w) if w.speed_m_s > 0.0 => {
+        Some(w) if wind_speed > Some(0.0) => {
             let wk = "environment.wind";
-            let speed = positive(case, lc, &format!("{wk}.speed_m_s"), w.speed_m_s)?;
+            let speed = w.speed_m_s;
             let freeboard = (depth - vessel.draft_m).max(0.0);
             let als = v.superstructure_lateral_wind_area_m2.unwrap_or(0.0);
             let ats = v.superstructure_transverse_wind_area_m2.unwrap_or(0.0);

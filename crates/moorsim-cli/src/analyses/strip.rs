@@ -41,7 +41,7 @@ fn hull(case: &Case, lc: &LoadCase) -> Result<(Hull, f64)> {
                 case,
                 lc,
                 "hull.offsets",
-                parse_numeric_table(&src.text, &src.display_name),
+                parse_numeric_table(src.text()?, &src.display_name),
             )?;
             at(
                 case,
@@ -175,11 +175,21 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         anyhow::bail!(case.key_error(lc, &format!("{key}.headings_deg"), "is empty"));
     }
     let g = water.g_m_s2;
-    let speeds: Vec<f64> = match (&spec.speeds_m_s, &spec.froude_numbers) {
-        (Some(v), None) => v.clone(),
-        (None, Some(f)) => f.iter().map(|fr| fr * (g * hs.length_m).sqrt()).collect(),
+    let (speeds, speeds_key): (Vec<f64>, &str) = match (&spec.speeds_m_s, &spec.froude_numbers) {
+        (Some(v), None) => (v.clone(), "speeds_m_s"),
+        (None, Some(f)) => (
+            f.iter().map(|fr| fr * (g * hs.length_m).sqrt()).collect(),
+            "froude_numbers",
+        ),
         _ => anyhow::bail!(case.key_error(lc, key, "give exactly one of `speeds_m_s` and `froude_numbers`")),
     };
+    if speeds.is_empty() {
+        anyhow::bail!(case.key_error(
+            lc,
+            &format!("{key}.{speeds_key}"),
+            "is empty: give at least one value (0 for zero speed)"
+        ));
+    }
     if speeds.iter().any(|u| !(u.is_finite() && *u >= 0.0)) {
         anyhow::bail!(case.key_error(lc, key, "speeds must be finite and ≥ 0"));
     }

@@ -85,6 +85,12 @@ impl KeyLocator {
     /// The line that best matches `path` (dotted, `[i]` indices ignored):
     /// first among the keys of `load_case`, then among the base keys.
     pub fn line_of(&self, path: &str, load_case: Option<usize>) -> Option<usize> {
+        self.locate(path, load_case).map(|(line, _)| line)
+    }
+
+    /// Like [`KeyLocator::line_of`], also saying whether the line is inside
+    /// the `[[load_case]]` table (true) or in the base case (false).
+    pub fn locate(&self, path: &str, load_case: Option<usize>) -> Option<(usize, bool)> {
         let wanted: Vec<&str> = path
             .split('.')
             .map(|p| p.split('[').next().unwrap_or(p))
@@ -105,8 +111,9 @@ impl KeyLocator {
         let in_case = load_case.and_then(|lc| best_in(Some(lc)));
         let in_base = best_in(None);
         match (in_case, in_base) {
-            (Some((a, la)), Some((b, lb))) => Some(if a >= b && a > 0 { la } else { lb }),
-            (Some((_, l)), None) | (None, Some((_, l))) => Some(l),
+            (Some((a, la)), Some((b, lb))) => Some(if a >= b && a > 0 { (la, true) } else { (lb, false) }),
+            (Some((_, l)), None) => Some((l, true)),
+            (None, Some((_, l))) => Some((l, false)),
             (None, None) => None,
         }
     }

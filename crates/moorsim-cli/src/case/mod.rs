@@ -2,6 +2,7 @@
 //! and deserialise into the typed [`schema::CaseSpec`]. Every error names
 //! the file, the line and the key path.
 
+mod either;
 pub mod locate;
 pub mod schema;
 pub mod schema_bem;
@@ -14,7 +15,7 @@ use anyhow::{Result, anyhow, bail};
 
 use locate::KeyLocator;
 use schema::CaseSpec;
-pub use source::{FileSource, SourceFile};
+pub use source::{FileSource, SourceFile, read_regular_file, utf8};
 
 /// One load case: the base case with one `[[load_case]]` table merged over it.
 #[derive(Debug, Clone)]
@@ -34,6 +35,9 @@ pub struct Case {
     pub source: FileSource,
     pub title: Option<String>,
     pub load_cases: Vec<LoadCase>,
+    /// The names of the `[[load_case]]` tables, in order (known before
+    /// their specs are).
+    load_case_names: Vec<String>,
     locator: KeyLocator,
 }
 
@@ -50,6 +54,54 @@ fn deep_merge(base: &mut toml::Table, over: &toml::Table) {
     }
 }
 
+/// The first `nan` or `inf` anywhere in a case: (load case, key path, value).
+fn first_non_finite(root: &toml::Table) -> Option<(Option<usize>, String, f64)> {
+    fn walk(value: &toml::Value, path: String, out: &mut Option<(String, f64)>) {
+        if out.is_some() {
+            return;
+        }
+        match value {
+            toml::Value::Float(x) if !x.is_finite() => *out = Some((path, *x)),
+            toml::Value::Table(t) => {
+                for (k, v) in t {
+                    let p = if path.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{path}.{k}")
+                    };
+                    walk(v, p, out);
+                }
+            }
+            toml::Value::Array(items) => {
+                for (i, v) in items.iter().enumerate() {
+                    walk(v, format!("{path}[{i}]"), out);
+                }
+            }
+            _ => {}
+        }
+    }
+    for (key, value) in root {
+        if key == "load_case"
+            && let toml::Value::Array(items) = value
+        {
+            for (i, item) in items.iter().enumerate() {
+                let mut found = None;
+                walk(item, String::new(), &mut found);
+                if let Some((path, x)) = found {
+                    return Some((Some(i), path, x));
+                }
+            }
+            continue;
+        }
+        let mut found = None;
+        walk(value, key.clone(), &mut found);
+        if let Some((path, x)) = found {
+            return Some((None, path, x));
+        }
+    }
+    None
+}
+
 impl Case {
     /// Parse the case `text` read from `display_name`; `stem` names the load
     /// case of a case without `[[load_case]]` tables.
@@ -58,6 +110,13 @@ impl Case {
             .parse()
             .map_err(|e: toml::de::Error| anyhow!("{display_name}: {}", e.to_string().trim_end()))?;
         let locator = KeyLocator::new(text);
+        if let Some((load_case, path, value)) = first_non_finite(&root) {
+            let line = locator
+                .line_of(&path, load_case)
+                .map(|l| format!(":{l}"))
+                .unwrap_or_default();
+            bail!("{display_name}{line}: {path}: must be a finite number, got {value}");
+        }
         let raw_cases = match root.remove("load_case") {
             None => Vec::new(),
             Some(toml::Value::Array(items)) => items,
@@ -71,6 +130,7 @@ impl Case {
             source,
             title: root.get("title").and_then(|v| v.as_str()).map(str::to_string),
             load_cases: Vec::new(),
+            load_case_names: Vec::new(),
             locator,
         };
         if raw_cases.is_empty() {
@@ -91,6 +151,7 @@ impl Case {
                 Some(_) => return Err(case.error(Some(index), "name", "must be a non-empty string")),
                 None => return Err(case.error(Some(index), "", "every [[load_case]] needs a `name`")),
             };
+            case.load_case_names.push(name.clone());
             if case.load_cases.iter().any(|lc| lc.name == name) {
                 return Err(case.error(
                     Some(index),
@@ -135,28 +196,29 @@ impl Case {
 
     /// An error located at `key_path` of load case `load_case`.
     pub fn error(&self, load_case: Option<usize>, key_path: &str, message: &str) -> anyhow::Error {
-        let line = self
-            .locator
-            .line_of(key_path, load_case)
-            .map(|l| format!(":{l}"))
-            .unwrap_or_default();
-        let scope = match load_case {
-            Some(i) if !key_path.is_empty() => {
-                let name = self.load_cases.get(i).map(|lc| lc.name.as_str()).unwrap_or("");
-                if name.is_empty() {
-                    format!("load_case[{i}]: ")
-                } else {
-                    format!("load case `{name}`: ")
-                }
-            }
-            _ => String::new(),
+        let located = self.locator.locate(key_path, load_case);
+        let line = located.map(|(l, _)| format!(":{l}")).unwrap_or_default();
+        // A key written in the base case that fails to parse is wrong for
+        // every load case: name the load case only when the key is written
+        // inside it, or when an analysis of that load case found the error.
+        let in_load_case = located.is_none_or(|(_, inside)| inside) || key_path.is_empty();
+        let (scope, context) = match load_case {
+            Some(i) if in_load_case => match self.load_case_names.get(i) {
+                Some(name) => (format!("load case `{name}`: "), String::new()),
+                None => (format!("load_case[{i}]: "), String::new()),
+            },
+            Some(i) if i < self.load_cases.len() => (
+                String::new(),
+                format!(" (in load case `{}`)", self.load_cases[i].name),
+            ),
+            _ => (String::new(), String::new()),
         };
         let key = if key_path.is_empty() {
             String::new()
         } else {
             format!("{key_path}: ")
         };
-        anyhow!("{}{line}: {scope}{key}{message}", self.display_name)
+        anyhow!("{}{line}: {scope}{key}{message}{context}", self.display_name)
     }
 
     /// An error about `key_path` in `load_case`.
@@ -231,6 +293,42 @@ mod tests {
             .to_string();
         assert!(e.starts_with("case.toml:6:"), "{e}");
         assert!(e.contains("environment.rho_kg_m3"), "{e}");
+    }
+
+    #[test]
+    fn nan_and_inf_are_refused_where_they_are_written() {
+        let e = parse("[environment]\nrho_kg_m3 = 1025.0\n[environment.current]\nspeed_m_s = nan\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("case.toml:4: environment.current.speed_m_s: must be a finite number, got NaN"),
+            "{e}"
+        );
+        let e = parse("[[load_case]]\nname = \"a\"\nenvironment.rho_kg_m3 = -inf\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("case.toml:3: environment.rho_kg_m3: must be a finite"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_base_table_error_is_not_blamed_on_a_load_case() {
+        let e = parse("[environment]\nrho_kg_m3 = true\n[[load_case]]\nname = \"a\"\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("case.toml:2: environment.rho_kg_m3: invalid type"),
+            "{e}"
+        );
+        let e = parse("[[load_case]]\nname = \"calm\"\nenvironment.rho_kg_m3 = true\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("case.toml:3: load case `calm`: environment.rho_kg_m3"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -87,8 +87,8 @@ pub struct VesselFile {
 }
 
 /// Water depth: a number of metres or the string "infinite".
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
-#[serde(untagged)]
+/// Deserialised in `either.rs`.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum DepthSpec {
     Metres(f64),
     Word(DepthWord),

@@ -7,8 +7,8 @@ use serde::Deserialize;
 /// The body's wetted surface: a mesh file (path relative to the case file)
 /// or a generator table (moorsim-mesh `MeshGenerator`, e.g.
 /// `{ type = "hemisphere", radius_m = 1.0, panels_around = 32, panels_polar = 12 }`).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(untagged)]
+/// Deserialised in `either.rs`.
+#[derive(Debug, Clone)]
 pub enum MeshSpec {
     File(String),
     Generator(moorsim_mesh::MeshGenerator),
@@ -32,11 +32,15 @@ pub struct BodySpec {
     /// centroid x < 0 are dropped (the mesh must be symmetric fore–aft).
     #[serde(default)]
     pub yz_symmetry: bool,
+    /// Cut the mesh at the free surface z = 0 before solving (a mesh drawn
+    /// to the deck, say); default false: panels above z = 0 are an error.
+    #[serde(default)]
+    pub clip_at_free_surface: bool,
 }
 
 /// Frequencies: a list, or an evenly spaced range.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(untagged)]
+/// Deserialised in `either.rs`.
+#[derive(Debug, Clone)]
 pub enum OmegaSpec {
     List(Vec<f64>),
     Range { start: f64, stop: f64, count: usize },

@@ -17,11 +17,67 @@ pub enum FileSource {
     Embedded(String),
 }
 
-/// A text file read from a [`FileSource`], with the name to show in messages.
+/// The largest data file a case may name (meshes, tables, databases).
+pub const MAX_INPUT_BYTES: u64 = 1 << 30;
+
+/// A file read from a [`FileSource`], with the name to show in messages.
 #[derive(Debug, Clone)]
 pub struct SourceFile {
     pub display_name: String,
-    pub text: String,
+    pub bytes: Vec<u8>,
+}
+
+impl SourceFile {
+    /// The file as UTF-8 text, or an error giving the line and byte offset
+    /// of the first invalid byte.
+    pub fn text(&self) -> Result<&str> {
+        utf8(&self.bytes, &self.display_name)
+    }
+}
+
+/// `bytes` as UTF-8, or an error naming `name`, the line and byte offset.
+pub fn utf8<'a>(bytes: &'a [u8], name: &str) -> Result<&'a str> {
+    std::str::from_utf8(bytes).map_err(|e| {
+        let offset = e.valid_up_to();
+        let line = bytes[..offset].iter().filter(|b| **b == b'\n').count() + 1;
+        anyhow::anyhow!(
+            "{name}:{line}: not UTF-8 text: invalid byte 0x{:02x} at byte offset {offset}",
+            bytes[offset]
+        )
+    })
+}
+
+/// Read a data file: only a regular file, at most `max_bytes` long (a path
+/// to /dev/zero, a FIFO or a folder is refused, never read without end).
+pub fn read_regular_file(path: &Path, max_bytes: u64) -> Result<Vec<u8>> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path).with_context(|| format!("cannot read {}", path.display()))?;
+    if !meta.is_file() {
+        let kind = if meta.is_dir() {
+            "a folder"
+        } else {
+            "not a regular file (a device, FIFO or socket)"
+        };
+        bail!("cannot read {}: it is {kind}", path.display());
+    }
+    if meta.len() > max_bytes {
+        bail!(
+            "cannot read {}: it is {} bytes, more than the {max_bytes} bytes moorsim reads from one file",
+            path.display(),
+            meta.len()
+        );
+    }
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(max_bytes + 1).read_to_end(&mut bytes))
+        .with_context(|| format!("cannot read {}", path.display()))?;
+    if bytes.len() as u64 > max_bytes {
+        bail!(
+            "cannot read {}: it grew past {max_bytes} bytes while being read",
+            path.display()
+        );
+    }
+    Ok(bytes)
 }
 
 impl FileSource {
@@ -30,11 +86,10 @@ impl FileSource {
         match self {
             FileSource::Disk(dir) => {
                 let path = dir.join(relative);
-                let text = std::fs::read_to_string(&path)
-                    .with_context(|| format!("cannot read {}", path.display()))?;
+                let bytes = read_regular_file(&path, MAX_INPUT_BYTES)?;
                 Ok(SourceFile {
                     display_name: path.display().to_string(),
-                    text,
+                    bytes,
                 })
             }
             FileSource::Embedded(dir) => {
@@ -42,7 +97,7 @@ impl FileSource {
                 match examples::file(&joined) {
                     Some(text) => Ok(SourceFile {
                         display_name: format!("<example>/{joined}"),
-                        text: text.to_string(),
+                        bytes: text.as_bytes().to_vec(),
                     }),
                     None => {
                         bail!("`{relative}`: no such file among the bundled examples ({joined})")
@@ -71,6 +126,32 @@ fn normalise(path: &Path) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn invalid_utf8_gives_line_and_offset() {
+        let e = utf8(b"a = 1\nb = \"\xff\"\n", "case.toml")
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e,
+            "case.toml:2: not UTF-8 text: invalid byte 0xff at byte offset 11"
+        );
+    }
+
+    #[test]
+    fn special_files_and_folders_are_refused() {
+        #[cfg(unix)]
+        {
+            let e = read_regular_file(Path::new("/dev/zero"), 1 << 20)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("not a regular file"), "{e}");
+        }
+        let e = read_regular_file(Path::new("."), 1 << 20)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("a folder"), "{e}");
+    }
 
     #[test]
     fn normalises_relative_paths() {

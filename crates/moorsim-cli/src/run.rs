@@ -102,7 +102,15 @@ pub fn run_case(case: &Case, out_path: &Path, protect: &[&Path]) -> Result<Value
         progress.message(format!("{} / {}", lc.name, analysis.name()));
         let dir = out.subdir(&lc.name)?;
         let started = Instant::now();
-        let result = analyses::run(analysis, case, lc, &dir)?;
+        let result = analyses::run(analysis, case, lc, &dir).map_err(|e| {
+            // Every error names the case file: located errors already do,
+            // the rest (a file that could not be written, say) get the case.
+            if format!("{e:#}").starts_with(&case.display_name) {
+                e
+            } else {
+                case.key_error(lc, &format!("analysis.{}", analysis.name()), format!("{e:#}"))
+            }
+        })?;
         if let Some(path) = first_non_finite(&result, analysis.name()) {
             bail!(case.key_error(
                 lc,
@@ -149,7 +157,8 @@ pub fn run_case(case: &Case, out_path: &Path, protect: &[&Path]) -> Result<Value
 fn first_non_finite(value: &Value, path: &str) -> Option<String> {
     /// Keys whose value is `null` when that part was not asked for or does
     /// not exist (when present, their numbers are checked).
-    const ABSENT_MAY_BE_NULL: [&str; 11] = [
+    const ABSENT_MAY_BE_NULL: [&str; 12] = [
+        "added_mass_infinite_frequency",
         "seed",
         "roll_ikeda_per_speed",
         "time_domain",

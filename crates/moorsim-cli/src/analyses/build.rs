@@ -114,6 +114,30 @@ pub fn positive(case: &Case, lc: &LoadCase, key: &str, value: f64) -> Result<f64
     }
 }
 
+/// A number within the range where the models hold (`lo ≤ value ≤ hi`),
+/// or a located error that says what the quantity is: for inputs such as
+/// densities and wave heights whose absurd values would otherwise run
+/// for hours or overflow (issue 12, found by the mutation tests).
+pub fn in_range(
+    case: &Case,
+    lc: &LoadCase,
+    key: &str,
+    value: f64,
+    lo: f64,
+    hi: f64,
+    what: &str,
+) -> Result<f64> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(value)
+    } else {
+        Err(case.key_error(
+            lc,
+            key,
+            format!("must be between {lo} and {hi} ({what}), got {value}"),
+        ))
+    }
+}
+
 /// A non-negative number, or a located error.
 pub fn non_negative(case: &Case, lc: &LoadCase, key: &str, value: f64) -> Result<f64> {
     if value.is_finite() && value >= 0.0 {
@@ -132,8 +156,24 @@ pub fn water(case: &Case, lc: &LoadCase) -> Result<Water> {
     };
     Ok(Water {
         depth,
-        rho_kg_m3: positive(case, lc, "environment.rho_kg_m3", env.rho_kg_m3)?,
-        g_m_s2: positive(case, lc, "environment.g_m_s2", env.g_m_s2)?,
+        rho_kg_m3: in_range(
+            case,
+            lc,
+            "environment.rho_kg_m3",
+            env.rho_kg_m3,
+            500.0,
+            2000.0,
+            "kg/m³: water is about 1000, sea water 1025",
+        )?,
+        g_m_s2: in_range(
+            case,
+            lc,
+            "environment.g_m_s2",
+            env.g_m_s2,
+            1.0,
+            30.0,
+            "m/s²: 9.81 on earth",
+        )?,
     })
 }
 
@@ -164,6 +204,23 @@ fn period(case: &Case, lc: &LoadCase, w: &WavesSpec) -> Result<WavePeriod> {
     }
 }
 
+/// Hs, m: above 0 and at most 40 m (the highest sea states measured are
+/// about 20 m).
+fn hs_m(case: &Case, lc: &LoadCase, hs: f64) -> Result<f64> {
+    if !(hs > 0.0) {
+        return positive(case, lc, "environment.waves.hs_m", hs);
+    }
+    in_range(
+        case,
+        lc,
+        "environment.waves.hs_m",
+        hs,
+        0.0,
+        40.0,
+        "m: a significant wave height",
+    )
+}
+
 /// The wave spectrum of `[environment.waves]`.
 pub fn spectrum(case: &Case, lc: &LoadCase, w: &WavesSpec) -> Result<Spectrum> {
     let base = "environment.waves";
@@ -172,7 +229,7 @@ pub fn spectrum(case: &Case, lc: &LoadCase, w: &WavesSpec) -> Result<Spectrum> {
     };
     let spectrum = match w.spectrum {
         SpectrumKind::PiersonMoskowitz => {
-            let hs = positive(case, lc, &format!("{base}.hs_m"), need(w.hs_m, "hs_m")?)?;
+            let hs = hs_m(case, lc, need(w.hs_m, "hs_m")?)?;
             Spectrum::PiersonMoskowitz(at(
                 case,
                 lc,
@@ -181,7 +238,7 @@ pub fn spectrum(case: &Case, lc: &LoadCase, w: &WavesSpec) -> Result<Spectrum> {
             )?)
         }
         SpectrumKind::Jonswap => {
-            let hs = positive(case, lc, &format!("{base}.hs_m"), need(w.hs_m, "hs_m")?)?;
+            let hs = hs_m(case, lc, need(w.hs_m, "hs_m")?)?;
             let gamma = w.gamma.unwrap_or(3.3);
             let j = Jonswap::with_sigmas(
                 hs,
@@ -474,7 +531,15 @@ pub fn surge_drift(case: &Case, lc: &LoadCase, water: &Water, waves: &WavesSpec)
     let current = match &lc.spec.environment.current {
         None => 0.0,
         Some(c) => {
-            let speed = non_negative(case, lc, "environment.current.speed_m_s", c.speed_m_s)?;
+            let speed = in_range(
+                case,
+                lc,
+                "environment.current.speed_m_s",
+                c.speed_m_s,
+                0.0,
+                10.0,
+                "m/s: a current speed",
+            )?;
             let relative = (c.direction_deg - waves.direction_deg).to_radians();
             if relative.sin().abs() > 1e-9 {
                 bail!(case.key_error(

@@ -261,7 +261,17 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
         .environment
         .current
         .as_ref()
-        .map(|c| build::non_negative(case, lc, "environment.current.speed_m_s", c.speed_m_s))
+        .map(|c| {
+            build::in_range(
+                case,
+                lc,
+                "environment.current.speed_m_s",
+                c.speed_m_s,
+                0.0,
+                10.0,
+                "m/s: a current speed",
+            )
+        })
         .transpose()?;
     let current = match &lc.spec.environment.current {
         Some(c) if current_speed > Some(0.0) => {
@@ -317,7 +327,17 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
         .environment
         .wind
         .as_ref()
-        .map(|w| build::non_negative(case, lc, "environment.wind.speed_m_s", w.speed_m_s))
+        .map(|w| {
+            build::in_range(
+                case,
+                lc,
+                "environment.wind.speed_m_s",
+                w.speed_m_s,
+                0.0,
+                120.0,
+                "m/s: a mean wind speed",
+            )
+        })
         .transpose()?;
     let wind = match &lc.spec.environment.wind {
         Some(w) if wind_speed > Some(0.0) => {
@@ -385,11 +405,14 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
             Some(WindLoad {
                 speed_m_s: speed,
                 direction_rad: w.direction_deg.unwrap_or(180.0).to_radians(),
-                rho_air_kg_m3: positive(
+                rho_air_kg_m3: build::in_range(
                     case,
                     lc,
                     &format!("{wk}.rho_air_kg_m3"),
                     w.rho_air_kg_m3.unwrap_or(1.225),
+                    0.5,
+                    2.0,
+                    "kg/m³: air is about 1.225",
                 )?,
                 frontal_area_m2: at_m2,
                 lateral_area_m2: al_m2,

@@ -109,6 +109,74 @@ pub struct HydroDb {
     /// when it depends on heading and wave amplitude (Morison members).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub viscous_damping: Option<Vec<Vec<Matrix6>>>,
+    /// The body's declared geometric symmetry, used to complete the
+    /// headings of a half circle ([`BodySymmetry`]); files written before
+    /// this field existed load as [`BodySymmetry::Undeclared`].
+    #[serde(default)]
+    pub symmetry: BodySymmetry,
+    /// Full difference-frequency QTFs (e.g. WAMIT `.12d`), one per heading,
+    /// DOF and method; empty when the solver gives none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub difference_qtf: Vec<DifferenceQtfTable>,
+}
+
+/// Geometric symmetry of the body, declared by whoever made the database.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BodySymmetry {
+    /// Nothing declared: headings are used as tabulated, never mirrored.
+    #[default]
+    Undeclared,
+    /// Port/starboard symmetric (mirror plane y = 0 through the reference
+    /// point): a wave towards −β gives the mirror image of one towards β.
+    PortStarboard,
+    /// Symmetric about y = 0 and x = 0 (e.g. a box barge, a cylinder).
+    Doubly,
+}
+
+impl BodySymmetry {
+    /// Whether the body is symmetric about y = 0.
+    pub fn port_starboard(self) -> bool {
+        matches!(self, BodySymmetry::PortStarboard | BodySymmetry::Doubly)
+    }
+}
+
+/// One full difference-frequency QTF of one DOF at one (unidirectional)
+/// heading, per unit amplitude squared in the moorsim convention
+/// F(t) = Σ_i Σ_j ζ_i ζ_j [P_ij cos(Δω t + Δε) + Q_ij sin(Δω t + Δε)]
+/// (ARCHITECTURE.md), phases referred to the reference point; see
+/// [`crate::qtf::FullQtf`], which [`DifferenceQtfTable::full_qtf`] builds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DifferenceQtfTable {
+    /// e.g. "wamit_12d".
+    pub method: String,
+    /// Heading (direction the waves travel towards), degrees.
+    pub heading_deg: f64,
+    /// DOF index 0…5 (surge … yaw).
+    pub dof: usize,
+    /// Grid frequencies, rad/s, strictly increasing.
+    pub omega_rad_s: Vec<f64>,
+    /// P_ij row-major n × n, N/m² or N·m/m².
+    pub p: Vec<f64>,
+    /// Q_ij row-major n × n.
+    pub q: Vec<f64>,
+}
+
+impl DifferenceQtfTable {
+    /// The validated [`crate::qtf::FullQtf`] of this table.
+    pub fn full_qtf(&self) -> Result<crate::qtf::FullQtf> {
+        crate::qtf::FullQtf::new(
+            self.omega_rad_s.clone(),
+            self.p.clone(),
+            self.q.clone(),
+            &format!(
+                "difference QTF `{}` {} at {}°",
+                self.method,
+                DOF_NAMES[self.dof.min(DOF - 1)],
+                self.heading_deg
+            ),
+        )
+    }
 }
 
 /// The `format` marker written into every HydroDb file.
@@ -144,6 +212,8 @@ impl HydroDb {
             rao: None,
             mean_drift: Vec::new(),
             viscous_damping: None,
+            symmetry: BodySymmetry::Undeclared,
+            difference_qtf: Vec::new(),
         }
     }
 
@@ -201,6 +271,15 @@ impl HydroDb {
             for row in &d.values {
                 check_len(&format!("mean_drift `{}`", d.method), row.len(), nw)?;
             }
+        }
+        for t in &self.difference_qtf {
+            if t.dof >= DOF {
+                return Err(Error::invalid(
+                    &name,
+                    format!("difference_qtf dof {} is not 0…5", t.dof),
+                ));
+            }
+            t.full_qtf().map_err(|e| Error::invalid(&name, e.to_string()))?;
         }
         if !(self.rho_kg_m3 > 0.0 && self.g_m_s2 > 0.0) {
             return Err(Error::invalid(&name, "rho_kg_m3 and g_m_s2 must be > 0"));

@@ -29,13 +29,16 @@
 // `!(a > b)` is used on purpose: it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod conventions;
 pub mod drift_damping;
 pub mod drift_force;
 pub mod drift_stats;
 pub mod hydro_db;
 pub mod qtf;
+pub mod simulation_inputs;
 pub mod wamit;
 
+pub use conventions::move_reference_point;
 pub use drift_damping::{
     AranhaVelocity, CurrentCorrectedQtf, DriftDampingTable, aranha_drift_damping, aranha_drift_damping_table,
 };
@@ -43,8 +46,13 @@ pub use drift_force::{
     DriftForceRecord, NewmanDriftForce, QtfMatrix, drift_force_direct, drift_force_record_fft,
 };
 pub use drift_stats::{drift_force_spectrum, mean_drift_force, mean_drift_force_series};
-pub use hydro_db::{HydroDb, Matrix6, MeanDriftTable};
+pub use hydro_db::{BodySymmetry, DifferenceQtfTable, HydroDb, Matrix6, MeanDriftTable};
 pub use qtf::{
     BelowTable, ComposedQtf, DiagonalQtf, DriftMode, FullQtf, Heading, PairTransfer, QtfComposition,
     QtfCsvOptions, QtfCurve,
+};
+pub use simulation_inputs::{
+    AddedMassSource, DEFAULT_DRIFT_METHODS, DriftQtfInputs, DriftQtfOptions, LowFrequencyAddedMass,
+    RaoSource, RigidBody, SpectrumCoverage, WaveFrequencyResponse, drift_qtf, low_frequency_added_mass,
+    rigid_body, spectrum_coverage, wave_frequency_response,
 };

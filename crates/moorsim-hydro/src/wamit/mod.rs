@@ -22,6 +22,12 @@ use std::fmt::Write;
 
 use crate::hydro_db::{HeadingFrequencyTable, HydroDb};
 
+pub mod read;
+pub use read::{
+    SumQtfTable, WamitFile, WamitFrequencyColumn, WamitOptions, WamitSet, WamitText, read_wamit,
+    read_wamit_texts,
+};
+
 fn e(v: f64) -> String {
     format!("{v:14.6E}")
 }
@@ -95,6 +101,55 @@ fn heading_table(db: &HydroDb, t: &HeadingFrequencyTable, scale: f64) -> String 
 /// The `.3` file: excitation per unit amplitude, X/(ρg).
 pub fn excitation_3(db: &HydroDb) -> String {
     heading_table(db, &db.excitation, db.rho_kg_m3 * db.g_m_s2)
+}
+
+/// The `.3fk` file: the Froude–Krylov part of the excitation (empty when absent).
+pub fn froude_krylov_3fk(db: &HydroDb) -> String {
+    db.froude_krylov
+        .as_ref()
+        .map(|t| heading_table(db, t, db.rho_kg_m3 * db.g_m_s2))
+        .unwrap_or_default()
+}
+
+/// The `.3sc` file: the scattering (diffraction) part (empty when absent).
+pub fn scattering_3sc(db: &HydroDb) -> String {
+    db.diffraction
+        .as_ref()
+        .map(|t| heading_table(db, t, db.rho_kg_m3 * db.g_m_s2))
+        .unwrap_or_default()
+}
+
+/// The `.12d` file: the difference-frequency QTFs of the database, every
+/// pair (i, j), F̄⁻ = (P − iQ)/(ρg) (see [`read`] for the convention);
+/// `None` when the database has none.
+pub fn difference_qtf_12d(db: &HydroDb) -> Option<String> {
+    if db.difference_qtf.is_empty() {
+        return None;
+    }
+    let s = db.rho_kg_m3 * db.g_m_s2;
+    let mut out = String::new();
+    for t in &db.difference_qtf {
+        let n = t.omega_rad_s.len();
+        for i in 0..n {
+            for j in 0..n {
+                let f = num_complex::Complex64::new(t.p[i * n + j], -t.q[i * n + j]) / s;
+                let _ = writeln!(
+                    out,
+                    "{} {} {} {} {:5} {} {} {} {}",
+                    e(2.0 * PI / t.omega_rad_s[i]),
+                    e(2.0 * PI / t.omega_rad_s[j]),
+                    e(t.heading_deg),
+                    e(t.heading_deg),
+                    t.dof + 1,
+                    e(f.norm()),
+                    e(f.arg().to_degrees()),
+                    e(f.re),
+                    e(f.im)
+                );
+            }
+        }
+    }
+    Some(out)
 }
 
 /// The `.4` file: motion RAOs (empty when the database has none).

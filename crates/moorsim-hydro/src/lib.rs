@@ -29,6 +29,7 @@
 // `!(a > b)` is used on purpose: it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod capytaine;
 pub mod conventions;
 pub mod drift_damping;
 pub mod drift_force;
@@ -38,6 +39,7 @@ pub mod qtf;
 pub mod simulation_inputs;
 pub mod wamit;
 
+pub use capytaine::{CapytaineOptions, read_capytaine_netcdf, read_capytaine_netcdf_file};
 pub use conventions::move_reference_point;
 pub use drift_damping::{
     AranhaVelocity, CurrentCorrectedQtf, DriftDampingTable, aranha_drift_damping, aranha_drift_damping_table,

@@ -3,6 +3,9 @@
 //! made by `make_capytaine_box.py` there) against the SI values of the
 //! Capytaine dataset itself (`reference.json`).
 
+// Index loops mirror the (heading, frequency, DOF) tables.
+#![allow(clippy::needless_range_loop)]
+
 use std::f64::consts::PI;
 use std::path::PathBuf;
 

@@ -370,6 +370,23 @@ mod tests {
         assert_eq!(back, db);
     }
 
+    /// A file written before `symmetry` and `difference_qtf` existed loads
+    /// with the symmetry undeclared and no QTFs.
+    #[test]
+    fn files_without_the_new_keys_still_load() {
+        let db = HydroDb::new("box", "test", vec![0.5, 1.0], vec![180.0]);
+        let mut v: serde_json::Value = serde_json::from_str(&db.to_json().unwrap()).unwrap();
+        let obj = v.as_object_mut().unwrap();
+        assert!(obj.remove("symmetry").is_some());
+        assert!(obj.remove("difference_qtf").is_none());
+        let back = HydroDb::from_json(&v.to_string(), "old.json").unwrap();
+        assert_eq!(back.symmetry, BodySymmetry::Undeclared);
+        assert_eq!(back, db);
+        let mut d = db.clone();
+        d.symmetry = BodySymmetry::PortStarboard;
+        assert!(d.to_json().unwrap().contains("\"symmetry\": \"port_starboard\""));
+    }
+
     #[test]
     fn shape_errors_are_named() {
         let mut db = HydroDb::new("box", "test", vec![0.5, 1.0], vec![180.0]);

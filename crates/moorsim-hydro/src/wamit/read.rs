@@ -346,18 +346,36 @@ enum Parsed {
     Qtf(Vec<QtfRow>),
 }
 
-/// Call `f(line, values)` for every non-blank line (Fortran `D` exponents
-/// accepted); errors name the file and line.
+/// Call `f(line, values)` for every non-blank line (ASCII whitespace
+/// separates the values; Fortran `D` exponents accepted); errors name the
+/// file and line.
 fn for_each_row(name: &str, text: &str, mut f: impl FnMut(usize, &[f64]) -> Result<()>) -> Result<()> {
     let mut buf = [0.0; 9];
-    for (n, line) in text.lines().enumerate() {
+    for (n, line) in text.as_bytes().split(|&b| b == b'\n').enumerate() {
         let mut count = 0usize;
-        for tok in line.split_whitespace() {
+        let mut i = 0;
+        while i < line.len() {
+            while i < line.len() && line[i].is_ascii_whitespace() {
+                i += 1;
+            }
+            let start = i;
+            while i < line.len() && !line[i].is_ascii_whitespace() {
+                i += 1;
+            }
+            if i == start {
+                break;
+            }
+            let tok = &line[start..i];
             if count == buf.len() {
                 return Err(Error::table(name, Some(n + 1), "more than 9 columns"));
             }
-            buf[count] = parse_number(tok)
-                .ok_or_else(|| Error::table(name, Some(n + 1), format!("`{tok}` is not a number")))?;
+            buf[count] = parse_number(tok).ok_or_else(|| {
+                Error::table(
+                    name,
+                    Some(n + 1),
+                    format!("`{}` is not a number", String::from_utf8_lossy(tok)),
+                )
+            })?;
             count += 1;
         }
         if count > 0 {
@@ -367,13 +385,135 @@ fn for_each_row(name: &str, text: &str, mut f: impl FnMut(usize, &[f64]) -> Resu
     Ok(())
 }
 
-fn parse_number(tok: &str) -> Option<f64> {
-    let v = match tok.parse::<f64>() {
+/// A finite number, by Clinger's fast path when it is exact (mantissa
+/// < 2⁵³ and |decimal exponent| ≤ 22: one correctly rounded product or
+/// quotient of exact values), else by the standard library's parser.
+fn parse_number(tok: &[u8]) -> Option<f64> {
+    const POW10: [f64; 23] = [
+        1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17,
+        1e18, 1e19, 1e20, 1e21, 1e22,
+    ];
+    let fast = || -> Option<f64> {
+        let mut i = 0;
+        let neg = match tok.first()? {
+            b'-' => {
+                i += 1;
+                true
+            }
+            b'+' => {
+                i += 1;
+                false
+            }
+            _ => false,
+        };
+        let (mut mant, mut digits, mut frac) = (0u64, 0u32, 0i32);
+        let (mut seen_dot, mut any_digit) = (false, false);
+        while i < tok.len() {
+            match tok[i] {
+                c @ b'0'..=b'9' => {
+                    any_digit = true;
+                    if digits >= 19 {
+                        return None;
+                    }
+                    mant = mant * 10 + u64::from(c - b'0');
+                    if mant > 0 {
+                        digits += 1;
+                    }
+                    if seen_dot {
+                        frac += 1;
+                    }
+                }
+                b'.' if !seen_dot => seen_dot = true,
+                _ => break,
+            }
+            i += 1;
+        }
+        let mut exp = 0i32;
+        if i < tok.len() {
+            if !matches!(tok[i], b'e' | b'E' | b'd' | b'D') {
+                return None;
+            }
+            i += 1;
+            let eneg = match tok.get(i)? {
+                b'-' => {
+                    i += 1;
+                    true
+                }
+                b'+' => {
+                    i += 1;
+                    false
+                }
+                _ => false,
+            };
+            let start = i;
+            while i < tok.len() && tok[i].is_ascii_digit() && i - start < 4 {
+                exp = exp * 10 + i32::from(tok[i] - b'0');
+                i += 1;
+            }
+            if i == start || i != tok.len() {
+                return None;
+            }
+            if eneg {
+                exp = -exp;
+            }
+        }
+        let e10 = exp - frac;
+        if mant >= 1 << 53 || !(-22..=22).contains(&e10) || !any_digit {
+            return None;
+        }
+        let m = mant as f64;
+        let v = if e10 >= 0 {
+            m * POW10[e10 as usize]
+        } else {
+            m / POW10[(-e10) as usize]
+        };
+        Some(if neg { -v } else { v })
+    };
+    if let Some(v) = fast() {
+        return Some(v);
+    }
+    let s = std::str::from_utf8(tok).ok()?;
+    let v = match s.parse::<f64>() {
         Ok(v) => v,
-        Err(_) if tok.contains(['D', 'd']) => tok.replace(['D', 'd'], "E").parse::<f64>().ok()?,
+        Err(_) if s.contains(['D', 'd']) => s.replace(['D', 'd'], "E").parse::<f64>().ok()?,
         Err(_) => return None,
     };
     v.is_finite().then_some(v)
+}
+
+#[cfg(test)]
+mod parse_tests {
+    use super::parse_number;
+
+    /// The fast path gives the standard library's (correctly rounded) value.
+    #[test]
+    fn fast_path_equals_std_parse() {
+        let mut x = 0.000123456789_f64;
+        for _ in 0..4000 {
+            for t in [
+                format!("{x:14.6E}"),
+                format!("{:12.6e}", -x),
+                format!("{x}"),
+                format!("{:.3}", x),
+            ] {
+                let t = t.trim();
+                assert_eq!(parse_number(t.as_bytes()), Some(t.parse::<f64>().unwrap()), "{t}");
+            }
+            x *= 1.0137;
+        }
+        for (t, v) in [
+            ("1.5D2", 150.0),
+            ("-2.5d-1", -0.25),
+            ("+3", 3.0),
+            ("7.", 7.0),
+            (".5", 0.5),
+        ] {
+            assert_eq!(parse_number(t.as_bytes()), Some(v), "{t}");
+        }
+        for t in ["", "-", "e5", "1e", "1.2.3", "NaN", "inf", "1e400", "x1", "1x"] {
+            assert_eq!(parse_number(t.as_bytes()), None, "{t}");
+        }
+    }
 }
 
 /// A 1-based mode index 1…6 as 0…5.

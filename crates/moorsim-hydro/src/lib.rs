@@ -18,6 +18,13 @@
 //!
 //! * [`hydro_db`]: the hydrodynamic database [`HydroDb`] that every
 //!   first-order solver writes and every simulation reads.
+//! * [`wamit`] (WAMIT numeric files, written and read) and [`capytaine`]
+//!   (Capytaine's NetCDF-3 dataset): other programs' databases.
+//! * [`conventions`]: the one place where reference point, phase origin,
+//!   time sign and heading are converted.
+//! * [`simulation_inputs`]: rigid body, low-frequency added mass, drift
+//!   QTF, Aranha damping, spectrum coverage and RAOs built from a HydroDb.
+//!   See `docs/theory/hydrodb.md`.
 //!
 //! Sign conventions are those of ARCHITECTURE.md: body x forward, y to port,
 //! z up; the relative wave direction ψ_r is the direction the waves travel

@@ -18,6 +18,13 @@
 //!
 //! * [`hydro_db`]: the hydrodynamic database [`HydroDb`] that every
 //!   first-order solver writes and every simulation reads.
+//! * [`wamit`] (WAMIT numeric files, written and read) and [`capytaine`]
+//!   (Capytaine's NetCDF-3 dataset): other programs' databases.
+//! * [`conventions`]: the one place where reference point, phase origin,
+//!   time sign and heading are converted.
+//! * [`simulation_inputs`]: rigid body, low-frequency added mass, drift
+//!   QTF, Aranha damping, spectrum coverage and RAOs built from a HydroDb.
+//!   See `docs/theory/hydrodb.md`.
 //!
 //! Sign conventions are those of ARCHITECTURE.md: body x forward, y to port,
 //! z up; the relative wave direction ψ_r is the direction the waves travel
@@ -29,13 +36,18 @@
 // `!(a > b)` is used on purpose: it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod capytaine;
+pub mod conventions;
 pub mod drift_damping;
 pub mod drift_force;
 pub mod drift_stats;
 pub mod hydro_db;
 pub mod qtf;
+pub mod simulation_inputs;
 pub mod wamit;
 
+pub use capytaine::{CapytaineOptions, read_capytaine_netcdf, read_capytaine_netcdf_file};
+pub use conventions::move_reference_point;
 pub use drift_damping::{
     AranhaVelocity, CurrentCorrectedQtf, DriftDampingTable, aranha_drift_damping, aranha_drift_damping_table,
 };
@@ -43,8 +55,13 @@ pub use drift_force::{
     DriftForceRecord, NewmanDriftForce, QtfMatrix, drift_force_direct, drift_force_record_fft,
 };
 pub use drift_stats::{drift_force_spectrum, mean_drift_force, mean_drift_force_series};
-pub use hydro_db::{HydroDb, Matrix6, MeanDriftTable};
+pub use hydro_db::{BodySymmetry, DifferenceQtfTable, HydroDb, Matrix6, MeanDriftTable};
 pub use qtf::{
     BelowTable, ComposedQtf, DiagonalQtf, DriftMode, FullQtf, Heading, PairTransfer, QtfComposition,
     QtfCsvOptions, QtfCurve,
+};
+pub use simulation_inputs::{
+    AddedMassSource, DEFAULT_DRIFT_METHODS, DriftQtfInputs, DriftQtfOptions, LowFrequencyAddedMass,
+    RaoSource, RigidBody, SpectrumCoverage, WaveFrequencyResponse, drift_qtf, low_frequency_added_mass,
+    rigid_body, spectrum_coverage, wave_frequency_response,
 };

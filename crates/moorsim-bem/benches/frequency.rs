@@ -92,7 +92,7 @@ fn assembly_1024_panels(bencher: divan::Bencher) {
         omega_rad_s: 9.81f64.sqrt(),
         wave_number_rad_m: 1.0,
     };
-    bencher.bench(|| assemble(&b, fs, &settings));
+    bencher.bench(|| assemble(&b, fs, &settings).expect("assemble"));
 }
 
 /// Dense complex LU (faer, partial pivoting) of an n × n matrix: the

@@ -102,7 +102,7 @@ fn main() {
                 formulation: formulation(),
                 ..SolverSettings::default()
             };
-            let _ = assemble(&b, fs, &s);
+            let _ = assemble(&b, fs, &s).expect("assemble");
         } else {
             let r = solve_frequency(&b, &spec, omega).expect("solve");
             let v = 2.0 / 3.0 * std::f64::consts::PI * 1025.0;

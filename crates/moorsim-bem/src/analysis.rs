@@ -239,7 +239,7 @@ fn limit_solve(
 ) -> Result<(Matrix6, [f64; 6])> {
     let mut s = *settings;
     s.velocities = false;
-    let inf = assemble(body, fs, &s);
+    let inf = assemble(body, fs, &s)?;
     let rhs = radiation_rhs(body);
     let sol = solve(body, &inf, &rhs)?;
     let mut a = [[0.0; 6]; 6];
@@ -359,7 +359,7 @@ pub fn solve_frequency_with_field(
         incident.push(inc);
     }
     // the potential formulation forms S·V_n during the assembly
-    let inf = crate::solver::assemble_with_rhs(body, fs, &settings, Some(&rhs));
+    let inf = crate::solver::assemble_with_rhs(body, fs, &settings, Some(&rhs))?;
     let sol = solve(body, &inf, &rhs)?;
     // radiation coefficients
     let mut a = [[0.0; 6]; 6];

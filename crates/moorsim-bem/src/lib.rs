@@ -8,6 +8,12 @@
 //! * [`solver`]: assembly and LU solution of the source formulation.
 //! * [`analysis`]: per-frequency coefficients, excitation, RAOs, HydroDb.
 //! * [`drift`]: far-field and near-field mean drift forces.
+//! * [`cost`]: the memory and work of one frequency before it is solved
+//!   ([`frequency_cost`]: peak bytes of the dense matrices, Green-function
+//!   pairs, LU flops, from the panel count, symmetry, formulation and drift
+//!   options), so that a caller can refuse up front a mesh that does not fit.
+//!   The big matrices are allocated fallibly: a size that cannot be had is an
+//!   `Err` saying how many bytes were needed, not a panic or an abort.
 //!
 //! Conventions (ARCHITECTURE.md): SI, body axes x forward, y port, z up, the
 //! free surface z = 0, complex amplitudes Re{X e^{iωt}} (WAMIT's convention),
@@ -22,6 +28,7 @@
 pub mod analysis;
 pub mod body;
 pub mod control_surface;
+pub mod cost;
 pub mod drift;
 pub mod green;
 pub mod iterative;
@@ -31,4 +38,5 @@ pub mod special;
 
 pub use analysis::{Analysis, AnalysisSpec, FrequencyResult, run, solve_frequency};
 pub use body::BemBody;
+pub use cost::{FrequencyCost, SolveSize, frequency_cost};
 pub use solver::{FreeSurface, SolverSettings};

@@ -54,6 +54,7 @@ use rayon::prelude::*;
 
 use crate::body::BemBody;
 use crate::green::deep;
+use crate::green::finite_table::FiniteDepthTable;
 use crate::rankine::{dot, norm, sub};
 
 type C = Complex64;
@@ -226,6 +227,7 @@ fn kernel(
     p: &crate::rankine::FlatPanel,
     gauss: &[([f64; 3], f64); 4],
     fs: FreeSurface,
+    table: Option<&FiniteDepthTable>,
     settings: &SolverSettings,
 ) -> KernelValue {
     let c = p.centroid;
@@ -296,7 +298,10 @@ fn kernel(
         let mut add = |q: [f64; 3], weight: f64| {
             let dq = sub(x, q);
             let rh = (dq[0] * dq[0] + dq[1] * dq[1]).sqrt();
-            let w = crate::green::finite::wave_part(wave_number_rad_m, depth_m, rh, x[2], q[2]);
+            let w = match table {
+                Some(t) => t.wave_part(rh, x[2], q[2]),
+                None => crate::green::finite::wave_part(wave_number_rad_m, depth_m, rh, x[2], q[2]),
+            };
             let s = f * weight;
             phi += w.g * s;
             if rh > 0.0 {
@@ -364,6 +369,18 @@ fn kernel(
         wave: phi,
         grad_field: grad,
         grad_source: grad_src,
+    }
+}
+
+/// The tabulated finite-depth wave part of one frequency, if `fs` is one.
+fn finite_depth_table(fs: FreeSurface) -> Option<FiniteDepthTable> {
+    match fs {
+        FreeSurface::Finite {
+            wave_number_rad_m,
+            depth_m,
+            ..
+        } => Some(FiniteDepthTable::new(wave_number_rad_m, depth_m)),
+        _ => None,
     }
 }
 
@@ -512,8 +529,21 @@ impl SharedColumns {
 /// An nrows × ncols zero matrix, zeroed by all threads (faer's `Mat::zeros`
 /// fills it on one thread: a 4096² complex matrix is 268 MB, and its first
 /// touch, page faults included, took ≈ 10 % of the assembly).
-fn zeros_in_parallel(nrows: usize, ncols: usize) -> Mat<C> {
-    let mut m = Mat::<C>::with_capacity(nrows, ncols);
+///
+/// Allocated fallibly: a size that does not fit, or that the allocator
+/// refuses, is an error saying how many bytes the `what` needed.
+fn zeros_in_parallel(nrows: usize, ncols: usize, what: &str) -> Result<Mat<C>> {
+    let bytes = crate::cost::complex_matrix_bytes(nrows, ncols, what)?;
+    let mut m = Mat::<C>::new();
+    m.try_reserve(nrows, ncols).map_err(|_| {
+        Error::invalid(
+            "mesh",
+            format!(
+                "could not allocate the {what}: {bytes} bytes ({nrows} × {ncols} complex entries) needed; \
+                 use fewer panels or the mesh's symmetry planes"
+            ),
+        )
+    })?;
     let cols = SharedColumns {
         col_stride: m.col_stride(),
         ptr: m.as_ptr_mut(),
@@ -528,7 +558,7 @@ fn zeros_in_parallel(nrows: usize, ncols: usize) -> Mat<C> {
     });
     // SAFETY: within the capacity, every element initialised (zero) above
     unsafe { m.set_dims(nrows, ncols) };
-    m
+    Ok(m)
 }
 
 /// Whether panels `i` and `j` interact by the one-point (centroid) rule in both
@@ -599,7 +629,7 @@ fn entries(
 /// (reciprocity): G(x_i; c_e) gives the entry (i, e) and, from the source-point
 /// gradient, the transposed entry (e, i), G(x_e; c_i) = G(x_i; c_e),
 /// ∇_x G(x_e; c_i) = ∇_ξ G(x_i; ξ)|c_e, scaled by the area ratio A_i/A_e.
-pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> Influence {
+pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> Result<Influence> {
     assemble_with_rhs(body, fs, settings, None)
 }
 
@@ -612,12 +642,14 @@ pub fn assemble_with_rhs(
     fs: FreeSurface,
     settings: &SolverSettings,
     rhs: Option<&[Vec<C>]>,
-) -> Influence {
+) -> Result<Influence> {
     let ne = body.n_elements();
     let np = body.n_parities();
     let nimg = body.images.len();
     let potential_formulation = settings.formulation == Formulation::Potential;
     let want_grad = settings.velocities && !potential_formulation;
+    let table = finite_depth_table(fs);
+    let table = table.as_ref();
     let reciprocity = nimg == 1 && settings.reciprocity;
     let gauss: Vec<[([f64; 3], f64); 4]> = body.elements.iter().map(|e| gauss_points_2x2(&e.flat)).collect();
     let mut fused_products: Vec<Mat<C>> = Vec::new();
@@ -634,12 +666,12 @@ pub fn assemble_with_rhs(
     let mut mats: Vec<Mat<C>> = (0..np * nmat)
         .map(|q| {
             if store(q % nmat) {
-                zeros_in_parallel(ne, ne)
+                zeros_in_parallel(ne, ne, "influence matrix")
             } else {
-                Mat::<C>::zeros(0, 0)
+                Ok(Mat::<C>::zeros(0, 0))
             }
         })
-        .collect();
+        .collect::<Result<_>>()?;
     let out: Vec<Option<SharedColumns>> = mats
         .iter_mut()
         .enumerate()
@@ -655,7 +687,7 @@ pub fn assemble_with_rhs(
             let j = body.full_index(m, e);
             let src = &body.elements[j].flat;
             let is_self = m == 0 && e == i;
-            let kv = kernel(x, is_self, src, &gauss[j], fs, settings);
+            let kv = kernel(x, is_self, src, &gauss[j], fs, table, settings);
             let mut rankine = kv.rankine;
             if settings.panel_averaged_potential && !potential_formulation {
                 // Rankine potential averaged over the collocation panel (2×2 Gauss)
@@ -780,7 +812,7 @@ pub fn assemble_with_rhs(
                             continue;
                         }
                         let (x, n) = (pi.centroid, pi.normal);
-                        let kv = kernel(x, false, src, &gauss[e], fs, settings);
+                        let kv = kernel(x, false, src, &gauss[e], fs, table, settings);
                         let (lid_i, lid_e) = (i >= body.n_body, e >= body.n_body);
                         let (sys, pot, g) = entries(
                             &kv,
@@ -893,14 +925,14 @@ pub fn assemble_with_rhs(
         }
     }
     let gradient = want_grad.then_some(gradient);
-    Influence {
+    Ok(Influence {
         system,
         formulation: settings.formulation,
         potential,
         potential_rhs: fused_rhs.map(|_| fused_products),
         gradient,
         iterative_min_unknowns: settings.iterative_min_unknowns,
-    }
+    })
 }
 
 /// The potential at arbitrary field points `points_m` (e.g. on the
@@ -972,9 +1004,9 @@ pub fn velocity_at_gauss_points(
                 // the Rankine part 1/r + 1/r′ only (ZeroFrequency: the image sign of
                 // any finite frequency); the wave part is smooth across the panel
                 let rankine = FreeSurface::ZeroFrequency;
-                let g0 = kernel(centre, false, &el.flat, &gauss[i], rankine, settings).grad_field;
+                let g0 = kernel(centre, false, &el.flat, &gauss[i], rankine, None, settings).grad_field;
                 for (q, (x, _)) in pts.iter().enumerate() {
-                    let gq = kernel(*x, false, &el.flat, &gauss[i], rankine, settings).grad_field;
+                    let gq = kernel(*x, false, &el.flat, &gauss[i], rankine, None, settings).grad_field;
                     for (p, up) in u.iter_mut().enumerate() {
                         let s = sol.sigma[p][i];
                         for c in 0..3 {
@@ -1012,13 +1044,15 @@ pub fn field_at_points(
     sigma: &[Vec<C>],
 ) -> Vec<Vec<(C, [C; 3])>> {
     let gauss: Vec<[([f64; 3], f64); 4]> = body.elements.iter().map(|e| gauss_points_2x2(&e.flat)).collect();
+    let table = finite_depth_table(fs);
+    let table = table.as_ref();
     let per_point: Vec<Vec<(C, [C; 3])>> = points_m
         .par_iter()
         .map(|&x| {
             crate::iterative::clear_upper_simd_state();
             let mut acc = vec![(ZERO, [ZERO; 3]); sigma.len()];
             for (j, (el, g)) in body.elements.iter().zip(&gauss).enumerate() {
-                let kv = kernel(x, false, &el.flat, g, fs, settings);
+                let kv = kernel(x, false, &el.flat, g, fs, table, settings);
                 let pot = kv.wave + kv.rankine;
                 for (a, s) in acc.iter_mut().zip(sigma) {
                     let q = s[j];
@@ -1336,4 +1370,22 @@ pub fn kochin_matrix(body: &BemBody, k: f64, depth_m: Option<f64>, angles_rad: &
 /// Dot product helper for callers.
 pub fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
     dot(a, b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A matrix whose size does not fit in the address space is an error
+    /// naming the bytes, not a panic (issue 12 §2).
+    #[test]
+    fn impossible_matrix_is_an_error() {
+        let e = zeros_in_parallel(1 << 31, 1 << 31, "influence matrix")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("influence matrix") && e.contains("fewer panels"),
+            "{e}"
+        );
+    }
 }

@@ -26,7 +26,7 @@ fn gmres_matches_lu_on_the_bem_matrix() {
         let mesh = hemisphere(1.0, n, n / 4, false).expect("mesh");
         let lid = with_lid.then(|| mesh.waterplane_lid_at(0.1, -1e-3).expect("lid"));
         let body = BemBody::new(&mesh, lid.as_ref()).expect("body");
-        let inf = assemble(&body, fs, &settings);
+        let inf = assemble(&body, fs, &settings).expect("assemble");
         let a = &inf.system[0];
         let ne = a.nrows();
         // the 6 radiation right-hand sides (lid rows 0)

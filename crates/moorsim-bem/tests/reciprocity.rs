@@ -90,7 +90,10 @@ fn reciprocity_shortcut_equals_the_full_assembly() {
             reciprocity: false,
             ..on
         };
-        let (a, b) = (assemble(&body, fs, &on), assemble(&body, fs, &off));
+        let (a, b) = (
+            assemble(&body, fs, &on).expect("assemble"),
+            assemble(&body, fs, &off).expect("assemble"),
+        );
         let mut pairs = vec![(&a.system[0], &b.system[0]), (&a.potential[0], &b.potential[0])];
         if let (Some(ga), Some(gb)) = (a.gradient.as_ref(), b.gradient.as_ref()) {
             for k in 0..3 {
@@ -143,8 +146,13 @@ fn fused_right_hand_sides_equal_the_matrix_product() {
                 .map(|el| C::from_polar(el.flat.normal[2], el.flat.centroid[0]))
                 .collect(),
         );
-        let plain = solve(&body, &assemble(&body, fs, &settings), &rhs).expect("solve");
-        let fused = solve(&body, &assemble_with_rhs(&body, fs, &settings, Some(&rhs)), &rhs).expect("solve");
+        let plain = solve(&body, &assemble(&body, fs, &settings).expect("assemble"), &rhs).expect("solve");
+        let fused = solve(
+            &body,
+            &assemble_with_rhs(&body, fs, &settings, Some(&rhs)).expect("assemble"),
+            &rhs,
+        )
+        .expect("solve");
         let scale = plain
             .potential
             .iter()

@@ -268,58 +268,102 @@ pub fn remainder(kk: f64, h: f64, r: f64, z: f64, zeta: f64) -> [C; 4] {
     // pole coefficients for the 4 outputs (value, ∂R, ∂z, ∂ζ)
     let a0 = [c0[0] * j0k0, -c0[0] * k0 * j1k0, c0[1] * j0k0, c0[2] * j0k0];
     let ak = [ck[0] * j0k, -ck[0] * kk * j1k, ck[1] * j0k, ck[2] * j0k];
-    let upper = if poles { (36.0 / h).max(1.5 * k0) } else { 36.0 / h };
-    let mut breaks = vec![0.0, upper];
-    if poles {
-        breaks.push(kk);
-        breaks.push(k0);
-        // in shallow water (k₀h ≪ 1) the denominator's other root −k₀ is a
-        // pole of the integrand at distance ~k₀ from the interval ends: grade
-        // the intervals geometrically from k₀ up to 1/h
-        let mut b = 2.0 * k0;
-        while b < 1.0 / h {
-            breaks.push(b);
-            b *= 2.0;
-        }
-    }
-    breaks.sort_by(f64::total_cmp);
-    let rule = gauss8();
+    let rule = KRule::new(kk, h);
     let mut acc = [0.0f64; 4];
-    for w in breaks.windows(2) {
-        let (lo, hi) = (w[0], w[1]);
-        if hi <= lo {
-            continue;
-        }
-        let pieces = ((hi - lo) * h).ceil().max(1.0) as usize;
-        let step = (hi - lo) / pieces as f64;
-        for p in 0..pieces {
-            let a = lo + step * p as f64;
-            let half = 0.5 * step;
-            let mid = a + half;
-            for (x, wt) in rule.nodes.iter().zip(&rule.weights) {
-                let k = mid + half * x;
-                let f = pq(k);
-                let (j0, j1) = (libm::j0(k * r), libm::j1(k * r));
-                let mut vals = [f[0] * j0, -f[0] * k * j1, f[1] * j0, f[2] * j0];
-                if poles {
-                    for i in 0..4 {
-                        vals[i] -= a0[i] / (k - k0) - ak[i] / (k - kk);
-                    }
-                }
-                for i in 0..4 {
-                    acc[i] += wt * half * vals[i];
-                }
+    for (&k, &wt) in rule.nodes.iter().zip(&rule.weights) {
+        let f = pq(k);
+        let (j0, j1) = (libm::j0(k * r), libm::j1(k * r));
+        let mut vals = [f[0] * j0, -f[0] * k * j1, f[1] * j0, f[2] * j0];
+        if poles {
+            for i in 0..4 {
+                vals[i] -= a0[i] / (k - k0) - ak[i] / (k - kk);
             }
         }
+        for i in 0..4 {
+            acc[i] += wt * vals[i];
+        }
     }
     if poles {
-        let l0 = ((upper - k0) / k0).ln();
-        let lk = ((upper - kk) / kk).ln();
         for i in 0..4 {
-            acc[i] += a0[i] * l0 - ak[i] * lk;
+            acc[i] += a0[i] * rule.log_k0 - ak[i] * rule.log_k;
         }
     }
     std::array::from_fn(|i| C::new(acc[i], -PI * (a0[i] - ak[i])))
+}
+
+/// The k-quadrature of the remainder integral (module docs): 8-point
+/// Gauss–Legendre on intervals of width ≤ 1/h from 0 to `upper`, with K and
+/// k₀ (and in shallow water 2k₀, 4k₀, … below 1/h) as interval ends, and the
+/// logarithms ln((L−p)/p) of the subtracted poles p = k₀, K.
+pub(crate) struct KRule {
+    /// Quadrature nodes, rad/m.
+    pub nodes: Vec<f64>,
+    /// Quadrature weights, rad/m.
+    pub weights: Vec<f64>,
+    /// Whether the poles at K and k₀ are inside the range (k₀h < 60).
+    pub poles: bool,
+    /// The real root k₀ of k tanh kh = K, rad/m.
+    pub k0: f64,
+    /// K = ω²/g, rad/m.
+    pub kk: f64,
+    /// ln((L − k₀)/k₀), L the upper end.
+    pub log_k0: f64,
+    /// ln((L − K)/K).
+    pub log_k: f64,
+}
+
+impl KRule {
+    pub(crate) fn new(kk: f64, h: f64) -> KRule {
+        let k0 = k0_rad_m(kk, h);
+        let poles = k0 * h < 60.0;
+        let upper = if poles { (36.0 / h).max(1.5 * k0) } else { 36.0 / h };
+        let mut breaks = vec![0.0, upper];
+        if poles {
+            breaks.push(kk);
+            breaks.push(k0);
+            // in shallow water (k₀h ≪ 1) the denominator's other root −k₀ is a
+            // pole of the integrand at distance ~k₀ from the interval ends: grade
+            // the intervals geometrically from k₀ up to 1/h
+            let mut b = 2.0 * k0;
+            while b < 1.0 / h {
+                breaks.push(b);
+                b *= 2.0;
+            }
+        }
+        breaks.sort_by(f64::total_cmp);
+        let rule = gauss8();
+        let (mut nodes, mut weights) = (Vec::new(), Vec::new());
+        for w in breaks.windows(2) {
+            let (lo, hi) = (w[0], w[1]);
+            if hi <= lo {
+                continue;
+            }
+            let pieces = ((hi - lo) * h).ceil().max(1.0) as usize;
+            let step = (hi - lo) / pieces as f64;
+            for p in 0..pieces {
+                let half = 0.5 * step;
+                let mid = lo + step * p as f64 + half;
+                for (x, wt) in rule.nodes.iter().zip(&rule.weights) {
+                    nodes.push(mid + half * x);
+                    weights.push(wt * half);
+                }
+            }
+        }
+        let (log_k0, log_k) = if poles {
+            (((upper - k0) / k0).ln(), ((upper - kk) / kk).ln())
+        } else {
+            (0.0, 0.0)
+        };
+        KRule {
+            nodes,
+            weights,
+            poles,
+            k0,
+            kk,
+            log_k0,
+            log_k,
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------
@@ -641,6 +685,48 @@ mod tests {
             }
         }
         eprintln!("finite-depth G: worst relative difference to brute force {worst:.2e}");
+    }
+
+    /// The tabulated wave part ([`crate::green::finite_table`], what the
+    /// solver uses) against the same brute force, at the points of
+    /// `against_brute_force` and the same tolerance.
+    #[test]
+    fn table_against_brute_force() {
+        let h = 1.0;
+        let mut worst: f64 = 0.0;
+        for &kh in &[1e-4, 1e-2, 0.1, 0.5, 1.0, 2.0, 4.0] {
+            let t = crate::green::finite_table::FiniteDepthTable::new(kh / h, h);
+            for &rh in &[0.0, 0.05, 0.3, 1.0, 1.9, 2.1, 3.5] {
+                for &(z, zeta) in &[(-0.1, -0.1), (-0.5, -0.3), (-0.95, -0.9), (-0.2, -1.0)] {
+                    let (r, z, zeta) = (rh * h, z * h, zeta * h);
+                    let b = brute(kh / h, h, r, z, zeta);
+                    let w = t.wave_part(r, z, zeta);
+                    let mut o = [w.g, w.dg_dr, w.dg_dz, w.dg_dzeta];
+                    for dz in [z + zeta, z + zeta + 2.0 * h] {
+                        let d = (r * r + dz * dz).sqrt();
+                        let d3 = d * d * d;
+                        o[0] += 1.0 / d;
+                        o[1] -= r / d3;
+                        o[2] -= dz / d3;
+                        o[3] -= dz / d3;
+                    }
+                    for i in 0..4 {
+                        if rh == 0.0 && i == 1 {
+                            continue;
+                        }
+                        let e = rel(o[i], b[i], b[0].norm());
+                        worst = worst.max(e);
+                        assert!(
+                            e < 1e-6,
+                            "Kh={kh} R/h={rh} z={z} ζ={zeta} comp {i}: {} vs {}",
+                            o[i],
+                            b[i]
+                        );
+                    }
+                }
+            }
+        }
+        eprintln!("tabulated finite-depth G: worst relative difference to brute force {worst:.2e}");
     }
 
     /// Both branches agree where they meet and around it.

@@ -2,3 +2,4 @@
 
 pub mod deep;
 pub mod finite;
+pub mod finite_table;

@@ -115,9 +115,24 @@ impl BemBody {
                     "the lid mesh must have the symmetry of the body mesh",
                 ));
             }
+            // a lid on z = 0 coincides with its own free-surface image, whose
+            // normal derivative there is then taken without its jump (a 15 %
+            // error in surge damping of a cylinder against the lid just below)
+            let lid_tol_m = 1e-6 * mesh.bounding_size_m();
             for g in lid.panel_geometry() {
                 if !(g.area_m2 > 0.0) {
                     continue;
+                }
+                if g.centroid_m[2] > -lid_tol_m {
+                    return Err(Error::invalid(
+                        "lid",
+                        format!(
+                            "lid panel centroid {:?} lies on the free surface z = 0, where the lid coincides with its \
+                             image; put the lid just below it (Mesh::waterplane_lid_at with z = -1e-3 x the body size, \
+                             as irregular_frequency_removal does)",
+                            g.centroid_m
+                        ),
+                    ));
                 }
                 let mut p = to_panel(&g);
                 if p.flat.normal[2] < 0.0 {
@@ -183,5 +198,25 @@ impl BemBody {
             s = -s;
         }
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A lid on z = 0 is refused (it coincides with its free-surface image);
+    /// just below it is accepted.
+    #[test]
+    fn lid_on_the_free_surface_is_refused() {
+        let hull =
+            moorsim_mesh::generators::vertical_cylinder(1.0, 2.0, 16, 2, 4, false, false).expect("mesh");
+        let on = hull.waterplane_lid_at(0.5, 0.0).expect("lid");
+        let e = BemBody::new(&hull, Some(&on)).unwrap_err().to_string();
+        assert!(e.contains("lid") && e.contains("below"), "{e}");
+        let below = hull
+            .waterplane_lid_at(0.5, -1e-3 * hull.bounding_size_m())
+            .expect("lid");
+        assert!(BemBody::new(&hull, Some(&below)).is_ok());
     }
 }

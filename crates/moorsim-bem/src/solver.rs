@@ -881,12 +881,17 @@ pub fn assemble_with_rhs(
             fused_products.push(sb);
         }
     } else {
-        let acc = (0..ne)
+        // A fixed split of the elements (not rayon's, which depends on the
+        // thread count) and an ordered sum of the parts: the same bits on
+        // any number of threads (issue 12: reproducible outputs).
+        const PARTS: usize = 16;
+        let part_len = ne.div_ceil(PARTS).max(1);
+        let parts: Vec<Vec<C>> = (0..ne.div_ceil(part_len))
             .into_par_iter()
-            .fold(
-                || vec![ZERO; np * ne * nr],
-                |mut acc, e| {
-                    crate::iterative::clear_upper_simd_state();
+            .map(|part| {
+                crate::iterative::clear_upper_simd_state();
+                let mut acc = vec![ZERO; np * ne * nr];
+                for e in part * part_len..((part + 1) * part_len).min(ne) {
                     for i in 0..ne {
                         let g = general(i, e);
                         write(i, e, &g);
@@ -894,18 +899,16 @@ pub fn assemble_with_rhs(
                             add_rhs(&mut acc[p * ne * nr..], i, p, e, gp[1]);
                         }
                     }
-                    acc
-                },
-            )
-            .reduce(
-                || vec![ZERO; np * ne * nr],
-                |mut a, b| {
-                    for (x, y) in a.iter_mut().zip(&b) {
-                        *x += *y;
-                    }
-                    a
-                },
-            );
+                }
+                acc
+            })
+            .collect();
+        let mut acc = vec![ZERO; np * ne * nr];
+        for part in &parts {
+            for (x, y) in acc.iter_mut().zip(part) {
+                *x += *y;
+            }
+        }
         if nr > 0 {
             for p in 0..np {
                 fused_products.push(Mat::from_fn(ne, nr, |i, k| acc[(p * ne + i) * nr + k]));

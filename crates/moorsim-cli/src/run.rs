@@ -157,8 +157,10 @@ pub fn run_case(case: &Case, out_path: &Path, protect: &[&Path]) -> Result<Value
 fn first_non_finite(value: &Value, path: &str) -> Option<String> {
     /// Keys whose value is `null` when that part was not asked for or does
     /// not exist (when present, their numbers are checked).
-    const ABSENT_MAY_BE_NULL: [&str; 12] = [
+    const ABSENT_MAY_BE_NULL: [&str; 14] = [
         "added_mass_infinite_frequency",
+        "hawser_angle_deg",
+        "loading_condition",
         "seed",
         "roll_ikeda_per_speed",
         "time_domain",

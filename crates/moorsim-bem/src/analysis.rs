@@ -448,7 +448,12 @@ pub fn solve_frequency_with_field(
         }
     }
     for x in &exc {
-        rao.push(solve6(&lhs, x)?);
+        rao.push(moorsim_core::linalg::solve(&lhs, x).ok_or_else(|| {
+            Error::invalid(
+                "equations of motion",
+                "the 6×6 motion equation is singular (no mass, stiffness or damping in some DOF)",
+            )
+        })?);
     }
     // total disturbance Kochin functions per heading (diffraction + Σ iωξ_j radiation)
     let mut kochin_total = Vec::with_capacity(nb);
@@ -678,42 +683,6 @@ pub fn control_surface_drift(
 /// diffraction + Σ_j iωξ_j · radiation_j.
 fn disturbance(omega: f64, xi: &[C; 6], ib: usize, v: impl Fn(usize) -> C) -> C {
     v(6 + ib) + (0..6).map(|j| C::new(0.0, omega) * xi[j] * v(j)).sum::<C>()
-}
-
-/// Solve a 6×6 complex system by Gaussian elimination with partial pivoting.
-pub fn solve6(a: &[[C; 6]; 6], b: &[C; 6]) -> Result<[C; 6]> {
-    let mut m = *a;
-    let mut x = *b;
-    for c in 0..6 {
-        let p = (c..6)
-            .max_by(|&i, &j| m[i][c].norm().total_cmp(&m[j][c].norm()))
-            .unwrap_or(c);
-        if m[p][c].norm() == 0.0 {
-            return Err(Error::invalid(
-                "equations of motion",
-                "the 6×6 motion equation is singular (no mass, stiffness or damping in some DOF)",
-            ));
-        }
-        m.swap(c, p);
-        x.swap(c, p);
-        for r in c + 1..6 {
-            let f = m[r][c] / m[c][c];
-            for k in c..6 {
-                let v = m[c][k];
-                m[r][k] -= f * v;
-            }
-            let v = x[c];
-            x[r] -= f * v;
-        }
-    }
-    for c in (0..6).rev() {
-        let mut s = x[c];
-        for k in c + 1..6 {
-            s -= m[c][k] * x[k];
-        }
-        x[c] = s / m[c][c];
-    }
-    Ok(x)
 }
 
 /// Full analysis over all frequencies, collected into a [`HydroDb`].

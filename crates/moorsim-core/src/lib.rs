@@ -4,12 +4,15 @@
 //! the error type ([`error`]), unit conversions of the thesis' technical system
 //! ([`units`]), the water environment ([`environment`]), tabulated functions
 //! and interpolation ([`interp`]), quadrature ([`quadrature`]), numeric CSV
-//! tables ([`table_io`]), statistics of records ([`stats`]) and spectral
-//! estimation from records ([`spectral`]).
+//! tables ([`table_io`]), statistics of records ([`stats`]), spectral
+//! estimation from records ([`spectral`]), small dense linear algebra
+//! ([`linalg`]) and the ODE integrators ([`integrator`]).
 
 pub mod environment;
 pub mod error;
+pub mod integrator;
 pub mod interp;
+pub mod linalg;
 pub mod quadrature;
 pub mod spectral;
 pub mod stats;

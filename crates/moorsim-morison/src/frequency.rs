@@ -438,7 +438,7 @@ impl MorisonModel {
                 );
             }
         }
-        solve6(z, *force).ok_or_else(|| {
+        moorsim_core::linalg::solve(&z, force).ok_or_else(|| {
             Error::invalid(
                 "structure",
                 format!("the motion equations are singular at ω = {omega} rad/s (no mass, restoring or damping in some DOF?)"),
@@ -999,45 +999,4 @@ fn gauss_solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
         x[r] = (b[r] - s) / a[r][r];
     }
     x.iter().all(|v| v.is_finite()).then_some(x)
-}
-
-/// Solve the complex 6×6 system Z x = f by Gaussian elimination with
-/// partial pivoting; `None` when singular.
-pub fn solve6(mut z: [[Complex64; 6]; 6], mut f: CVector6) -> Option<CVector6> {
-    let scale = z.iter().flatten().map(|c| c.norm()).fold(0.0, f64::max);
-    if !(scale > 0.0) {
-        return None;
-    }
-    for col in 0..6 {
-        let (piv, best) = (col..6)
-            .map(|r| (r, z[r][col].norm()))
-            .fold((col, -1.0), |a, b| if b.1 > a.1 { b } else { a });
-        if !(best > 1e-14 * scale) {
-            return None;
-        }
-        z.swap(col, piv);
-        f.swap(col, piv);
-        let inv = 1.0 / z[col][col];
-        for r in col + 1..6 {
-            let factor = z[r][col] * inv;
-            if factor == ZERO {
-                continue;
-            }
-            for c in col..6 {
-                let v = z[col][c];
-                z[r][c] -= factor * v;
-            }
-            let v = f[col];
-            f[r] -= factor * v;
-        }
-    }
-    let mut x = [ZERO; 6];
-    for r in (0..6).rev() {
-        let mut s = f[r];
-        for c in r + 1..6 {
-            s -= z[r][c] * x[c];
-        }
-        x[r] = s / z[r][r];
-    }
-    Some(x)
 }

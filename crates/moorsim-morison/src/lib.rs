@@ -15,7 +15,7 @@
 //!   iteration (regular waves and stochastic linearisation in irregular
 //!   seas) and the viscous drift force.
 //! * [`time_domain`]: the same structure with the full quadratic drag on the
-//!   relative velocity, integrated with `moorsim-sim`'s integrators (the
+//!   relative velocity, integrated with `moorsim-core`'s integrators (the
 //!   check of the linearisation).
 //! * [`hydrodb`]: filling a [`moorsim_hydro::HydroDb`].
 //!

@@ -9,7 +9,7 @@
 //! The 12-state system y = (X, Ẋ) is
 //! (M + A) Ẍ = F_lin(t) + F_drag(t, Ẋ) − (C + C_ext) X − B_ext Ẋ,
 //! integrated with `moorsim-sim`'s RK4 or Dormand–Prince 5(4)
-//! ([`moorsim_sim::integrator`]). The wave is a sum of components
+//! ([`moorsim_core::integrator`]). The wave is a sum of components
 //! ζ(t) = Σ ζ_i cos(ω_i t + ε_i) at G's vertical (regular: one component;
 //! irregular: a seeded `moorsim-waves` synthesis), all travelling towards
 //! one heading.
@@ -17,12 +17,12 @@
 use num_complex::Complex64;
 
 use moorsim_core::error::{Error, Result};
-use moorsim_sim::integrator::{Method, integrate_uniform};
+use moorsim_core::integrator::{Method, integrate_uniform};
 use moorsim_waves::WaveComponents;
 
 use moorsim_core::WaterDepth;
 
-use crate::frequency::{MorisonModel, solve6};
+use crate::frequency::MorisonModel;
 use crate::kinematics::{LinearKinematics, depth_functions, stokes_depth_factor};
 use crate::structure::{ElementKind, Member, Vec3, add, cross, dot, norm, scale, sub};
 
@@ -247,18 +247,17 @@ pub fn simulate_from(
     let a = model.added_mass();
     let mut inv = [[0.0; 6]; 6];
     for col in 0..6 {
-        let mut z = [[Complex64::new(0.0, 0.0); 6]; 6];
+        let mut z = [[0.0; 6]; 6];
         for r in 0..6 {
             for c in 0..6 {
-                z[r][c] = Complex64::new(m[r][c] + a[r][c], 0.0);
+                z[r][c] = m[r][c] + a[r][c];
             }
         }
-        let mut rhs = [Complex64::new(0.0, 0.0); 6];
-        rhs[col] = Complex64::new(1.0, 0.0);
-        let x = solve6(z, rhs).ok_or_else(|| Error::invalid("structure", "M + A is singular"))?;
-        for r in 0..6 {
-            inv[r][col] = x[r].re;
-        }
+        let mut rhs = [0.0; 6];
+        rhs[col] = 1.0;
+        let x = moorsim_core::linalg::solve(&z, &rhs)
+            .ok_or_else(|| Error::invalid("structure", "M + A is singular"))?;
+        inv.iter_mut().zip(x).for_each(|(row, v)| row[col] = v);
     }
     let mut stiff = model.hydrostatic_stiffness();
     for r in 0..6 {

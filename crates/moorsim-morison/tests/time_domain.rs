@@ -5,10 +5,10 @@ use std::f64::consts::PI;
 
 use approx::assert_relative_eq;
 use moorsim_core::Water;
+use moorsim_core::integrator::Method;
 use moorsim_morison::structure::{Footing, MassProperties, Member, Structure, Tube};
 use moorsim_morison::time_domain::{Stretching, TimeDomainRecord, simulate, simulate_from};
 use moorsim_morison::{Current, Linearisation, MorisonModel};
-use moorsim_sim::integrator::Method;
 use moorsim_waves::spectrum::{Jonswap, WavePeriod};
 use moorsim_waves::synthesis::{SynthesisOptions, SynthesisedSea};
 use moorsim_waves::{WaveComponent, WaveComponents};

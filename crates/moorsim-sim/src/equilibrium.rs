@@ -20,7 +20,8 @@
 
 use moorsim_core::error::{Error, Result};
 
-use crate::hawser::{Hawser, HawserState};
+use crate::hawser::HawserState;
+use crate::mooring::MooringElement;
 use crate::spm_model::SpmModel;
 
 use std::f64::consts::PI;
@@ -32,8 +33,10 @@ pub struct Equilibrium {
     pub heading_rad: f64,
     /// Position of G in earth axes, m.
     pub position_m: [f64; 2],
-    /// Every line's state.
+    /// Every hawser's state.
     pub lines: Vec<HawserState>,
+    /// Every mooring element's tension (order of `SpmModel::mooring_elements`), N.
+    pub element_tensions_n: Vec<f64>,
     /// Largest residual load component after the solve (N or N·m).
     pub residual: f64,
 }
@@ -65,27 +68,46 @@ fn wrap_2pi(a: f64) -> f64 {
 }
 
 /// All equilibria of `model` (mean environment, no motion), scanning the
-/// heading circle at `scan_points` headings.
+/// heading circle at `scan_points` headings. The mooring is seen only
+/// through [`MooringElement`]: the first element with a connection point
+/// (a hawser's fairlead, a turret, a line's fairlead) gives the
+/// weathervaning roots, each element without one (springs) a circle of
+/// headings; each start is placed by [`MooringElement::holding_position`]
+/// and refined by Newton on the complete balance with the elements'
+/// analytic stiffness.
 pub fn find_equilibria(model: &SpmModel, scan_points: usize) -> Result<Vec<Equilibrium>> {
     let n = scan_points.max(36);
     let mut starts = Vec::new();
     let mut max_force: f64 = 0.0;
-    if let Some(h0) = model.hawsers.first() {
-        let (roots, f) = single_line_roots(model, h0, n);
+    if let Some((first, point)) = model
+        .mooring_elements()
+        .find_map(|e| e.connection_point_body_m().map(|p| (e, p)))
+    {
+        let (roots, f) = connection_point_roots(model, first, [point[0], point[1]], n);
         starts.extend(roots);
         max_force = f;
     }
-    // Springs: Newton from each spring's reference position on a coarse
+    // Elements without one connection point (springs): starts on a coarse
     // circle of headings (a spring without yaw stiffness leaves the heading
     // to the environment's moment about G, which may have several roots).
-    for k in &model.springs {
+    for e in model
+        .mooring_elements()
+        .filter(|e| e.connection_point_body_m().is_none())
+    {
+        let reference = e.holding_position(0.0, [0.0, 0.0]).unwrap_or([0.0, 0.0]);
+        let psi0 = spring_reference_heading(model, reference);
         for i in 0..12 {
-            let psi = k.reference_heading_rad + 2.0 * PI * i as f64 / 12.0;
-            starts.push([k.reference_position_m[0], k.reference_position_m[1], psi]);
+            let psi = psi0 + 2.0 * PI * i as f64 / 12.0;
+            starts.push([reference[0], reference[1], psi]);
         }
     }
+    let periodic = model.springs.is_empty()
+        && !model
+            .elements
+            .iter()
+            .any(|e| matches!(e, crate::mooring::Element::Spring(_)));
     if starts.is_empty() {
-        if model.springs.is_empty() && !(max_force > 0.0) {
+        if periodic && !(max_force > 0.0) {
             return Err(Error::invalid(
                 "environment",
                 "no equilibrium: the environment exerts no mean force (no current, wind or waves), so the hawser is slack and the ship has no defined position",
@@ -96,16 +118,12 @@ pub fn find_equilibria(model: &SpmModel, scan_points: usize) -> Result<Vec<Equil
             "no equilibrium found: the environmental yaw moment about the fairlead never changes sign over the heading circle",
         ));
     }
-    let refine = model.hawsers.len() > 1 || !model.springs.is_empty();
     let mut out: Vec<Equilibrium> = Vec::new();
     for start in starts {
-        let sol = if refine {
-            match newton(model, start) {
-                Some(s) => s,
-                None => continue,
-            }
-        } else {
-            start
+        let sol = match newton(model, start) {
+            Some(s) => s,
+            None if residual_norm(model, start) < 1e-3 => start,
+            None => continue,
         };
         let state = [sol[0], sol[1], sol[2], 0.0, 0.0, 0.0];
         let loads = model.loads(0.0, &state);
@@ -115,11 +133,7 @@ pub fn find_equilibria(model: &SpmModel, scan_points: usize) -> Result<Vec<Equil
             residual = residual.max((env[k] + loads.mooring[k]).abs());
         }
         // A heading on a linear yaw spring is not periodic: keep it as solved.
-        let heading = if model.springs.is_empty() {
-            wrap_2pi(sol[2])
-        } else {
-            sol[2]
-        };
+        let heading = if periodic { wrap_2pi(sol[2]) } else { sol[2] };
         if out.iter().any(|q| {
             let d = (q.heading_rad - heading).abs().rem_euclid(2.0 * PI);
             let same_place = (q.position_m[0] - sol[0]).hypot(q.position_m[1] - sol[1]) < 1e-3;
@@ -131,6 +145,7 @@ pub fn find_equilibria(model: &SpmModel, scan_points: usize) -> Result<Vec<Equil
             heading_rad: heading,
             position_m: [sol[0], sol[1]],
             lines: loads.lines,
+            element_tensions_n: loads.element_tensions_n,
             residual,
         });
     }
@@ -143,14 +158,36 @@ pub fn find_equilibria(model: &SpmModel, scan_points: usize) -> Result<Vec<Equil
     Ok(out)
 }
 
-/// The single-line equilibria (x, y, ψ) and the largest environmental
-/// force over the circle. The yaw moment about the fairlead,
-/// g(ψ) = E6 − a_x E2 + a_y E1, is scanned for sign changes and each root
-/// refined by bisection; the line then carries −E.
-fn single_line_roots(model: &SpmModel, h0: &Hawser, n: usize) -> (Vec<[f64; 3]>, f64) {
-    let [ax, ay] = h0.fairlead_m;
-    let moment_about_fairlead = |e: [f64; 3]| e[2] - ax * e[1] + ay * e[0];
-    let g = |psi: f64| moment_about_fairlead(model.mean_environment(psi));
+/// The spring reference heading of the first spring at `reference` (0 otherwise).
+fn spring_reference_heading(model: &SpmModel, reference: [f64; 2]) -> f64 {
+    let springs = model
+        .springs
+        .iter()
+        .chain(model.elements.iter().filter_map(|e| match e {
+            crate::mooring::Element::Spring(s) => Some(s),
+            _ => None,
+        }));
+    springs
+        .filter(|k| k.reference_position_m == reference)
+        .map(|k| k.reference_heading_rad)
+        .next()
+        .unwrap_or(0.0)
+}
+
+/// The weathervaning equilibria (x, y, ψ) about the body point `a` of
+/// `element`, and the largest environmental force over the circle. The
+/// yaw moment about the point, g(ψ) = E6 − a_x E2 + a_y E1, is scanned for
+/// sign changes and each root refined by bisection; the element then
+/// carries −E ([`MooringElement::holding_position`]).
+fn connection_point_roots(
+    model: &SpmModel,
+    element: &dyn MooringElement,
+    a: [f64; 2],
+    n: usize,
+) -> (Vec<[f64; 3]>, f64) {
+    let [ax, ay] = a;
+    let moment_about_point = |e: [f64; 3]| e[2] - ax * e[1] + ay * e[0];
+    let g = |psi: f64| moment_about_point(model.mean_environment(psi));
     let mut max_force: f64 = 0.0;
     let mut roots = Vec::new();
     // The scan starts off the symmetric headings (0, π, ±π/2 of a co-linear
@@ -162,7 +199,7 @@ fn single_line_roots(model: &SpmModel, h0: &Hawser, n: usize) -> (Vec<[f64; 3]>,
         let psi = offset + 2.0 * PI * i as f64 / n as f64;
         let e = model.mean_environment(psi);
         max_force = max_force.max(e[0].hypot(e[1]));
-        let cur = moment_about_fairlead(e);
+        let cur = moment_about_point(e);
         if prev == 0.0 {
             roots.push(prev_psi);
         } else if prev * cur < 0.0 {
@@ -182,11 +219,9 @@ fn single_line_roots(model: &SpmModel, h0: &Hawser, n: usize) -> (Vec<[f64; 3]>,
         if !(f >= 1e-9 * max_force) || f == 0.0 {
             continue;
         }
-        // The line carries the environment's force as tension, pulling
-        // towards the fixed point.
-        let len = h0.unstretched_length_m + h0.curve.elongation_at(f);
-        let fa = [h0.anchor_m[0] + len * ex / f, h0.anchor_m[1] + len * ey / f];
-        out.push([fa[0] - (c * ax - s * ay), fa[1] - (s * ax + c * ay), psi]);
+        if let Some(p) = element.holding_position(psi, [ex, ey]) {
+            out.push([p[0], p[1], psi]);
+        }
     }
     (out, max_force)
 }
@@ -210,41 +245,56 @@ fn bisect(g: &dyn Fn(f64) -> f64, lo: f64, hi: f64, g_lo: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
-fn static_residual(model: &SpmModel, p: [f64; 3]) -> [f64; 3] {
+fn static_residual(model: &SpmModel, p: [f64; 3]) -> Option<[f64; 3]> {
     let env = model.mean_environment(p[2]);
-    let mooring = model.mooring_load(p[0], p[1], p[2]);
-    [env[0] + mooring[0], env[1] + mooring[1], env[2] + mooring[2]]
+    let mooring = model.try_mooring_load(p[0], p[1], p[2]).ok()?;
+    Some([env[0] + mooring[0], env[1] + mooring[1], env[2] + mooring[2]])
+}
+
+fn residual_norm(model: &SpmModel, p: [f64; 3]) -> f64 {
+    static_residual(model, p).map_or(f64::INFINITY, |r| {
+        (r[0].abs())
+            .max(r[1].abs())
+            .max(r[2].abs() / model.vessel.length_m)
+    })
+}
+
+/// ∂(static residual)/∂(x, y, ψ): the elements' analytic stiffness,
+/// −C Tᵀ (C body-axis, δη = Tᵀ δx), and the environment's heading
+/// derivative by central differences.
+fn jacobian(model: &SpmModel, p: [f64; 3]) -> Option<[[f64; 3]; 3]> {
+    let c = model.mooring_stiffness(p[0], p[1], p[2]).ok()?;
+    let (s, co) = p[2].sin_cos();
+    let tt = [[co, s, 0.0], [-s, co, 0.0], [0.0, 0.0, 1.0]];
+    let mut j = moorsim_core::linalg::matmul(&c, &tt);
+    for row in j.iter_mut() {
+        for v in row.iter_mut() {
+            *v = -*v;
+        }
+    }
+    let h = 1e-6;
+    let (a, b) = (model.mean_environment(p[2] + h), model.mean_environment(p[2] - h));
+    for k in 0..3 {
+        j[k][2] += (a[k] - b[k]) / (2.0 * h);
+    }
+    Some(j)
 }
 
 /// Damped Newton on the static balance (x, y, ψ); None if it fails.
 fn newton(model: &SpmModel, mut p: [f64; 3]) -> Option<[f64; 3]> {
-    let scale = [1.0, 1.0, model.vessel.length_m];
     for _ in 0..60 {
-        let r = static_residual(model, p);
-        let norm = (r[0].abs()).max(r[1].abs()).max(r[2].abs() / scale[2]);
+        let r = static_residual(model, p)?;
+        let norm = residual_norm(model, p);
         if norm < 1e-3 {
             return Some(p);
         }
-        let mut j = [[0.0; 3]; 3];
-        let hs = [1e-3, 1e-3, 1e-6];
-        for c in 0..3 {
-            let mut a = p;
-            let mut b = p;
-            a[c] += hs[c];
-            b[c] -= hs[c];
-            let (ra, rb) = (static_residual(model, a), static_residual(model, b));
-            for k in 0..3 {
-                j[k][c] = (ra[k] - rb[k]) / (2.0 * hs[c]);
-            }
-        }
-        let dx = solve3(j, [-r[0], -r[1], -r[2]])?;
+        let j = jacobian(model, p)?;
+        let dx = moorsim_core::linalg::solve(&j, &[-r[0], -r[1], -r[2]])?;
         let mut step = 1.0;
         let mut accepted = false;
         for _ in 0..20 {
             let q = [p[0] + step * dx[0], p[1] + step * dx[1], p[2] + step * dx[2]];
-            let rq = static_residual(model, q);
-            let nq = (rq[0].abs()).max(rq[1].abs()).max(rq[2].abs() / scale[2]);
-            if nq < norm {
+            if residual_norm(model, q) < norm {
                 p = q;
                 accepted = true;
                 break;
@@ -256,27 +306,4 @@ fn newton(model: &SpmModel, mut p: [f64; 3]) -> Option<[f64; 3]> {
         }
     }
     None
-}
-
-/// Solve a 3×3 system by Cramer's rule; None if singular.
-pub fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
-    let det = det3(&a);
-    if !(det.abs() > 0.0) || !det.is_finite() {
-        return None;
-    }
-    let mut x = [0.0; 3];
-    for c in 0..3 {
-        let mut m = a;
-        for r in 0..3 {
-            m[r][c] = b[r];
-        }
-        x[c] = det3(&m) / det;
-    }
-    Some(x)
-}
-
-/// Determinant of a 3×3 matrix.
-pub fn det3(a: &[[f64; 3]; 3]) -> f64 {
-    a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
-        + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
 }

@@ -1,7 +1,11 @@
 //! Equations of motion, integrators and analyses of moorsim.
 //!
 //! * [`integrator`] — adaptive Dormand–Prince 5(4) with dense output and
-//!   fixed-step RK4, on uniform output grids.
+//!   fixed-step RK4, on uniform output grids (re-exported from
+//!   `moorsim-core`).
+//! * [`mooring`] — the mooring-element interface and its elements: bow
+//!   hawser, linear springs, multi-segment catenary lines, turret, spread
+//!   mooring ([`hawser`] and [`linear_spring`] are re-exported here).
 //! * [`surge`] — the 1-DOF slow-drift surge model of a moored vessel
 //!   (Wichers 1988 eq. 4.2.1.1 / 2.2.9) and its time-domain simulation.
 //! * [`surge_spectral`] — frequency-domain slow-drift surge (Wichers §4.2.1)
@@ -22,9 +26,7 @@ pub mod decay;
 pub mod drift_loads;
 pub mod dynamic_current_strips;
 pub mod equilibrium;
-pub mod hawser;
-pub mod integrator;
-pub mod linear_spring;
+pub mod mooring;
 pub mod spm_model;
 pub mod spm_simulation;
 pub mod stability;
@@ -33,3 +35,6 @@ pub mod surge;
 pub mod surge_spectral;
 pub mod wichers_tanker;
 pub mod wind_load;
+
+pub use mooring::{hawser, linear_spring};
+pub use moorsim_core::integrator;

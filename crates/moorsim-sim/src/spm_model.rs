@@ -30,6 +30,7 @@ use crate::current_load::CurrentLoad;
 use crate::drift_loads::DriftLoads;
 use crate::hawser::{Hawser, HawserState};
 use crate::linear_spring::LinearSpring;
+use crate::mooring::{Element, MooringElement, Pose, planar_load};
 use crate::wind_load::WindLoad;
 
 /// Mass, added mass and main dimensions of the ship.
@@ -129,6 +130,9 @@ pub struct SpmModel {
     pub hawsers: Vec<Hawser>,
     /// Linear springs on G (ch. 2 / 4 set-ups, linearised moorings).
     pub springs: Vec<LinearSpring>,
+    /// Further mooring elements (catenary lines, a turret); the analyses
+    /// see the hawsers, springs and these through [`SpmModel::mooring_elements`].
+    pub elements: Vec<Element>,
 }
 
 /// Loads at one state, body axes [X1 N, X2 N, X6 N·m].
@@ -144,8 +148,11 @@ pub struct LoadBreakdown {
     pub viscous: [f64; 3],
     /// Sum over the lines.
     pub mooring: [f64; 3],
-    /// Each line's state.
+    /// Each hawser's state.
     pub lines: Vec<HawserState>,
+    /// Every mooring element's tension (in the order of
+    /// [`SpmModel::mooring_elements`]), N.
+    pub element_tensions_n: Vec<f64>,
 }
 
 impl LoadBreakdown {
@@ -174,14 +181,22 @@ impl SpmModel {
     /// Checks the vessel and that every fairlead lies outside the hull.
     pub fn validate(&self) -> Result<()> {
         self.vessel.validate()?;
-        if self.hawsers.is_empty() && self.springs.is_empty() {
+        if self.mooring_elements().next().is_none() {
             return Err(Error::invalid(
                 "mooring",
-                "the model needs at least one hawser or linear spring",
+                "the model needs at least one mooring element (hawser, linear spring, line or turret)",
             ));
         }
         for (i, k) in self.springs.iter().enumerate() {
             k.validate(&format!("mooring.spring[{i}]"))?;
+        }
+        for e in &self.elements {
+            match e {
+                Element::Spring(k) => k.validate("mooring.spring")?,
+                Element::Line(l) => l.line.validate(&l.name)?,
+                Element::Turret(t) => t.lines.iter().try_for_each(|l| l.line.validate(&l.name))?,
+                Element::Hawser(_) => {}
+            }
         }
         let (ap, fp) = (self.vessel.ap_m(), self.vessel.fp_m());
         for (i, h) in self.hawsers.iter().enumerate() {
@@ -239,21 +254,20 @@ impl SpmModel {
                 viscous[2] = f6;
             }
         }
+        let pose = Pose::planar(y[0], y[1], psi);
         let mut mooring = [0.0; 3];
-        let mut lines = Vec::with_capacity(self.hawsers.len());
-        for h in &self.hawsers {
-            let st = h.state(y[0], y[1], psi);
+        let mut element_tensions_n = Vec::new();
+        for e in self.mooring_elements() {
+            let (load, tension) = match e.load(&pose) {
+                Ok(l) => (planar_load(&l.wrench, psi), l.tension_n),
+                Err(_) => ([f64::NAN; 3], f64::NAN),
+            };
             for k in 0..3 {
-                mooring[k] += st.body_load[k];
+                mooring[k] += load[k];
             }
-            lines.push(st);
+            element_tensions_n.push(tension);
         }
-        for k in &self.springs {
-            let f = k.body_load(y[0], y[1], psi);
-            for j in 0..3 {
-                mooring[j] += f[j];
-            }
-        }
+        let lines = self.hawsers.iter().map(|h| h.state(y[0], y[1], psi)).collect();
         LoadBreakdown {
             current,
             wind,
@@ -261,6 +275,7 @@ impl SpmModel {
             viscous,
             mooring,
             lines,
+            element_tensions_n,
         }
     }
 
@@ -295,22 +310,48 @@ impl SpmModel {
         x
     }
 
-    /// Mooring loads (lines + springs) in body axes at rest at (x, y, ψ).
+    /// Every mooring element: the hawsers, the springs, then [`SpmModel::elements`].
+    pub fn mooring_elements(&self) -> impl Iterator<Item = &dyn MooringElement> {
+        let h = self.hawsers.iter().map(|e| e as &dyn MooringElement);
+        let s = self.springs.iter().map(|e| e as &dyn MooringElement);
+        h.chain(s)
+            .chain(self.elements.iter().map(|e| e as &dyn MooringElement))
+    }
+
+    /// Mooring loads in body axes [X1, X2, X6] at rest at (x, y, ψ); NaN
+    /// where an element cannot be solved (a line out of reach), so that the
+    /// integrators stop with a clear error.
     pub fn mooring_load(&self, x: f64, y: f64, psi: f64) -> [f64; 3] {
+        self.try_mooring_load(x, y, psi).unwrap_or([f64::NAN; 3])
+    }
+
+    /// Mooring loads in body axes, or the first element's error.
+    pub fn try_mooring_load(&self, x: f64, y: f64, psi: f64) -> Result<[f64; 3]> {
+        let pose = Pose::planar(x, y, psi);
         let mut f = [0.0; 3];
-        for h in &self.hawsers {
-            let l = h.state(x, y, psi).body_load;
+        for e in self.mooring_elements() {
+            let l = planar_load(&e.load(&pose)?.wrench, psi);
             for k in 0..3 {
                 f[k] += l[k];
             }
         }
-        for s in &self.springs {
-            let l = s.body_load(x, y, psi);
-            for k in 0..3 {
-                f[k] += l[k];
+        Ok(f)
+    }
+
+    /// The body-axis mooring stiffness C = −∂X/∂η (η body-axis
+    /// perturbations δx1, δx2, δx6), summed over the elements.
+    pub fn mooring_stiffness(&self, x: f64, y: f64, psi: f64) -> Result<[[f64; 3]; 3]> {
+        let pose = Pose::planar(x, y, psi);
+        let mut c = [[0.0; 3]; 3];
+        for e in self.mooring_elements() {
+            let k = crate::mooring::planar_stiffness(&e.stiffness(&pose)?, &e.load(&pose)?.wrench, psi);
+            for i in 0..3 {
+                for j in 0..3 {
+                    c[i][j] += k[i][j];
+                }
             }
         }
-        f
+        Ok(c)
     }
 
     /// Body accelerations (u̇, v̇, ṙ) for body velocities and external loads.
@@ -358,11 +399,12 @@ impl SpmModel {
         e
     }
 
-    /// Strain energy of the lines, J.
+    /// Stored energy of the mooring elements, J (NaN if one cannot be solved).
     pub fn potential_energy(&self, y: &[f64; 6]) -> f64 {
-        let lines: f64 = self.hawsers.iter().map(|h| h.energy(y[0], y[1], y[2])).sum();
-        let springs: f64 = self.springs.iter().map(|k| k.energy(y[0], y[1], y[2])).sum();
-        lines + springs
+        let pose = Pose::planar(y[0], y[1], y[2]);
+        self.mooring_elements()
+            .map(|e| e.energy(&pose).unwrap_or(f64::NAN))
+            .sum()
     }
 }
 

@@ -422,6 +422,7 @@ mod tests {
             still_water: StillWaterDamping::default(),
             hawsers: vec![line],
             springs: Vec::new(),
+            elements: Vec::new(),
         };
         let ag = d.vessel.fp_m() + 4.5;
         let y0 = [-(75.0 + 3.0) - ag, 0.0, 0.0, 0.5, 0.05, 0.0];

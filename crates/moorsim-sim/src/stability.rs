@@ -28,8 +28,9 @@ use moorsim_core::error::{Error, Result};
 use num_complex::Complex64;
 
 use crate::drift_loads::DriftLoads;
-use crate::equilibrium::{Equilibrium, det3};
+use crate::equilibrium::Equilibrium;
 use crate::spm_model::SpmModel;
+use moorsim_core::linalg::{det3, inv3};
 
 /// m, B, C of eq. 5.4.1.4 (body axes, modes 1, 2, 6).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -103,7 +104,7 @@ pub fn mean_model(model: &SpmModel) -> SpmModel {
 
 /// Analytical m, B, C at an equilibrium (eq. 5.4.1.10, from the load
 /// models' derivatives).
-pub fn analytical(model: &SpmModel, eq: &Equilibrium) -> Linearisation {
+pub fn analytical(model: &SpmModel, eq: &Equilibrium) -> Result<Linearisation> {
     let psi = eq.heading_rad;
     let m = model.vessel.mass_matrix();
     let mut b = [[0.0; 3]; 3];
@@ -136,33 +137,13 @@ pub fn analytical(model: &SpmModel, eq: &Equilibrium) -> Linearisation {
     }
     b[0][0] += model.surge_drift_damping_n_s_m;
     let [x, y] = eq.position_m;
-    let lines = model.hawsers.iter().map(|l| l.stiffness(x, y, psi));
-    let springs = model.springs.iter().map(|k| k.stiffness_body(x, y, psi));
-    for k in lines.chain(springs) {
-        for i in 0..3 {
-            for j in 0..3 {
-                c[i][j] += k[i][j];
-            }
-        }
-    }
-    Linearisation { m, b, c }
-}
-
-/// 3×3 inverse.
-fn inv3(a: &[[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
-    let d = det3(a);
-    if !(d.abs() > 0.0) {
-        return None;
-    }
-    let mut r = [[0.0; 3]; 3];
+    let k = model.mooring_stiffness(x, y, psi)?;
     for i in 0..3 {
         for j in 0..3 {
-            let (i1, i2) = ((j + 1) % 3, (j + 2) % 3);
-            let (j1, j2) = ((i + 1) % 3, (i + 2) % 3);
-            r[i][j] = (a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1]) / d;
+            c[i][j] += k[i][j];
         }
     }
-    Some(r)
+    Ok(Linearisation { m, b, c })
 }
 
 impl Linearisation {
@@ -274,7 +255,7 @@ pub fn classify(eigenvalues: Vec<Complex64>, characteristic: [f64; 7]) -> Stabil
 
 /// Stability of an equilibrium from the analytical matrices.
 pub fn stability(model: &SpmModel, eq: &Equilibrium) -> Result<StabilityResult> {
-    let lin = analytical(model, eq);
+    let lin = analytical(model, eq)?;
     let a = lin.state_matrix()?;
     Ok(classify(eigenvalues6(&a)?, lin.characteristic_polynomial()))
 }
@@ -303,7 +284,7 @@ pub fn numerical_state_matrix(model: &SpmModel, eq: &Equilibrium) -> [[f64; 6]; 
 /// Stability from the numerical Jacobian of the full model.
 pub fn stability_numerical(model: &SpmModel, eq: &Equilibrium) -> Result<StabilityResult> {
     let a = numerical_state_matrix(model, eq);
-    let lin = analytical(model, eq);
+    let lin = analytical(model, eq)?;
     Ok(classify(eigenvalues6(&a)?, lin.characteristic_polynomial()))
 }
 

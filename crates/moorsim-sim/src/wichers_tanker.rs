@@ -202,6 +202,7 @@ pub fn wind_current_model(
         still_water: StillWaterDamping::default(),
         hawsers: vec![bow_hawser(&d, hawser_m)?],
         springs: Vec::new(),
+        elements: Vec::new(),
     })
 }
 
@@ -498,6 +499,7 @@ mod tests {
                 0.0,
                 [c11, 0.5 * c11, 1.0e3 * c11],
             )],
+            elements: Vec::new(),
         };
         model.validate().unwrap();
         let eqs = find_equilibria(&model, 36).unwrap();
@@ -583,6 +585,7 @@ mod tests {
             still_water: StillWaterDamping::default(),
             hawsers: vec![bow_hawser(&d, 75.0).unwrap()],
             springs: Vec::new(),
+            elements: Vec::new(),
         };
         let ag = d.vessel.fp_m() + 4.5;
         let psi: f64 = 0.13;

@@ -457,6 +457,7 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
         },
         hawsers: hawsers(case, lc, &vessel)?,
         springs: springs(case, lc)?,
+        elements: Vec::new(),
     };
     at(case, lc, "mooring", model.validate())?;
     Ok(model)

@@ -8,10 +8,18 @@
 //! matrix (N/m, N/rad, N·m/m, N·m/rad) — diagonal for uncoupled springs.
 //! The body-axis load is X_{1,2} = Tᵀ(x6) F_{1,2}, X6 = F6 (T the rotation
 //! of eq. 3.2.3); the strain energy ½ Δᵀ K Δ is conserved with the motion.
+//!
+//! On a 6-DOF pose x6 is the yaw Euler angle ψ; the spring holds no heave,
+//! roll or pitch. Its moment is then M = −(∂E/∂ψ) g with
+//! g = ∂ψ/∂θ = [tan θ cos ψ, tan θ sin ψ, 1] (the earth-axes rotation rate
+//! that turns ψ: ψ̇ = gᵀω for z-y-x Euler angles), which is (0, 0, F6) on
+//! an even keel.
 
 #![allow(clippy::needless_range_loop)] // index loops mirror the matrix algebra.
 
 use moorsim_core::error::{Error, Result};
+
+use super::{ElementLoad, MooringElement, Pose, Stiffness6};
 
 /// A linear spring on G (earth-axes stiffness about a reference state).
 #[derive(Debug, Clone, PartialEq)]
@@ -72,7 +80,7 @@ impl LinearSpring {
         let minors_ok = [(0, 1), (0, 2), (1, 2)]
             .iter()
             .all(|&(i, j)| minor2(i, j) >= -tol * scale * scale)
-            && crate::equilibrium::det3(k) >= -tol * scale * scale * scale;
+            && moorsim_core::linalg::det3(k) >= -tol * scale * scale * scale;
         if !minors_ok {
             return Err(Error::invalid(
                 name,
@@ -117,7 +125,7 @@ impl LinearSpring {
 
     /// Linearised stiffness in body-axis perturbations (δx1, δx2, δx6),
     /// C[k][j] = −∂X_k/∂η_j, the same convention as
-    /// [`crate::hawser::Hawser::stiffness`]: with δx(earth) = T δη and
+    /// [`super::hawser::Hawser::stiffness`]: with δx(earth) = T δη and
     /// X = Tᵀ F, C = Tᵀ K T (blocks) plus the rotation of the body axes,
     /// −∂(TᵀF)/∂x6 = (−X2, X1) in column 6.
     pub fn stiffness_body(&self, x: f64, y: f64, psi: f64) -> [[f64; 3]; 3] {
@@ -142,6 +150,73 @@ impl LinearSpring {
         out[1][2] += load[0];
         out
     }
+}
+
+/// The spring as a mooring element on a 6-DOF pose (module documentation).
+impl MooringElement for LinearSpring {
+    fn load(&self, pose: &Pose) -> Result<ElementLoad> {
+        let [x, y, _] = pose.position_m;
+        let f = self.earth_load(x, y, pose.heading_rad());
+        let g = yaw_gradient(pose);
+        Ok(ElementLoad {
+            wrench: [f[0], f[1], 0.0, f[2] * g[0], f[2] * g[1], f[2] * g[2]],
+            tension_n: f[0].hypot(f[1]),
+        })
+    }
+
+    fn stiffness(&self, pose: &Pose) -> Result<Stiffness6> {
+        let [x, y, _] = pose.position_m;
+        let s = -self.earth_load(x, y, pose.heading_rad())[2];
+        let k = &self.stiffness;
+        let g = yaw_gradient(pose);
+        let [_, pitch, yaw] = pose.rotation_rad;
+        let (sp, cp) = yaw.sin_cos();
+        let (tt, c2) = (pitch.tan(), pitch.cos().powi(2));
+        // ∂g/∂θ_m = ∂g/∂pitch · (pitch rate)_m + ∂g/∂ψ · g_m.
+        let dg_pitch = [cp / c2, sp / c2, 0.0];
+        let dg_yaw = [-tt * sp, tt * cp, 0.0];
+        let rate_pitch = [-sp, cp, 0.0];
+        let mut out = [[0.0; 6]; 6];
+        for i in 0..2 {
+            for j in 0..2 {
+                out[i][j] = k[i][j];
+            }
+            for m in 0..3 {
+                out[i][3 + m] = k[i][2] * g[m];
+                out[3 + m][i] = k[2][i] * g[m];
+            }
+        }
+        for l in 0..3 {
+            for m in 0..3 {
+                out[3 + l][3 + m] =
+                    k[2][2] * g[l] * g[m] + s * (dg_pitch[l] * rate_pitch[m] + dg_yaw[l] * g[m]);
+            }
+        }
+        Ok(out)
+    }
+
+    fn energy(&self, pose: &Pose) -> Result<f64> {
+        let [x, y, _] = pose.position_m;
+        Ok(LinearSpring::energy(self, x, y, pose.heading_rad()))
+    }
+
+    /// G at the reference position displaced by K⁻¹ F (translation block).
+    fn holding_position(&self, _heading_rad: f64, force_n: [f64; 2]) -> Option<[f64; 2]> {
+        let k = &self.stiffness;
+        let d = moorsim_core::linalg::solve(&[[k[0][0], k[0][1]], [k[1][0], k[1][1]]], &force_n)
+            .unwrap_or([0.0, 0.0]);
+        Some([
+            self.reference_position_m[0] + d[0],
+            self.reference_position_m[1] + d[1],
+        ])
+    }
+}
+
+/// g = ∂ψ/∂θ = [tan θ cos ψ, tan θ sin ψ, 1].
+fn yaw_gradient(pose: &Pose) -> [f64; 3] {
+    let [_, pitch, yaw] = pose.rotation_rad;
+    let t = pitch.tan();
+    [t * yaw.cos(), t * yaw.sin(), 1.0]
 }
 
 #[cfg(test)]

@@ -24,7 +24,7 @@
 //! The state is a const-generic `[f64; N]` (2 states per degree of
 //! freedom), so nothing is allocated per step.
 
-use moorsim_core::error::{Error, Result, require_positive};
+use crate::error::{Error, Result, require_positive};
 
 /// A system of first-order ODEs y' = f(t, y) of dimension `N`.
 ///

@@ -19,6 +19,8 @@
 use moorsim_core::error::{Error, Result};
 use moorsim_core::interp::{Extrapolation, Interpolation, Table1d};
 
+use super::{ElementLoad, MooringElement, Pose, Stiffness6, Wrench, point_stiffness, point_wrench};
+
 /// A load–elongation curve f(e) ≥ 0, increasing, f(0) = 0.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HawserCurve {
@@ -226,40 +228,95 @@ impl Hawser {
 
     /// Linearised stiffness in body-axis perturbations (δx1, δx2, δx6) at
     /// the given position (Wichers eq. 5.4.1.10 generalised to an off-centre
-    /// fairlead): C[k][j] = −∂X_k/∂η_j with the taut-line stiffness
-    /// K = CE·e eᵀ + (FF/LE)(I − e eᵀ) and the rotation of the body axes.
+    /// fairlead): C[k][j] = −∂X_k/∂η_j, the horizontal-plane reduction
+    /// ([`super::planar_stiffness`]) of the 6×6 point stiffness with the
+    /// taut-line K_p = CE·u uᵀ + (FF/LE)(I − u uᵀ).
     pub fn stiffness(&self, x: f64, y: f64, psi: f64) -> [[f64; 3]; 3] {
-        let st = self.state(x, y, psi);
-        if st.tension_n <= 0.0 || st.length_m <= 0.0 {
-            return [[0.0; 3]; 3];
+        let pose = Pose::planar(x, y, psi);
+        let (w, k) = (self.wrench(&pose), self.stiffness6(&pose));
+        super::planar_stiffness(&k, &w, psi)
+    }
+
+    fn fairlead_body(&self) -> [f64; 3] {
+        [self.fairlead_m[0], self.fairlead_m[1], 0.0]
+    }
+
+    /// (unit vector fairlead → fixed point, length, arm G → fairlead), earth axes.
+    fn geometry(&self, pose: &Pose) -> ([f64; 3], f64, [f64; 3]) {
+        let r = pose.arm(self.fairlead_body());
+        let p = pose.point(self.fairlead_body());
+        let d = [self.anchor_m[0] - p[0], self.anchor_m[1] - p[1], -p[2]];
+        let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        let u = if len > 0.0 {
+            [d[0] / len, d[1] / len, d[2] / len]
+        } else {
+            [0.0; 3]
+        };
+        (u, len, r)
+    }
+
+    fn wrench(&self, pose: &Pose) -> Wrench {
+        let (u, len, r) = self.geometry(pose);
+        let t = self.curve.tension(len - self.unstretched_length_m);
+        point_wrench([t * u[0], t * u[1], t * u[2]], r)
+    }
+
+    fn stiffness6(&self, pose: &Pose) -> Stiffness6 {
+        let (u, len, r) = self.geometry(pose);
+        let (t, ce) = self.curve.tension_and_stiffness(len - self.unstretched_length_m);
+        if t <= 0.0 || len <= 0.0 {
+            return [[0.0; 6]; 6];
         }
-        let (ex, ey) = (st.angle_to_ship_rad.cos(), st.angle_to_ship_rad.sin());
-        // Unit vector P → A (the thesis' γ direction) is −(ex, ey); e eᵀ is the same.
-        let ce = st.stiffness_n_m;
-        let tl = st.tension_n / st.length_m;
-        let k = [
-            [ce * ex * ex + tl * (1.0 - ex * ex), (ce - tl) * ex * ey],
-            [(ce - tl) * ex * ey, ce * ey * ey + tl * (1.0 - ey * ey)],
-        ];
-        let [ax, ay] = self.fairlead_m;
-        let f = [st.body_load[0], st.body_load[1]];
-        // δr_A(body) = (δη1 − a_y δψ, δη2 + a_x δψ); δF = −K δr_A + δψ·(F2, −F1).
-        let dr = [[1.0, 0.0, -ay], [0.0, 1.0, ax]];
-        let mut df = [[0.0; 3]; 2];
-        for i in 0..2 {
+        let mut kp = [[0.0; 3]; 3];
+        for i in 0..3 {
             for j in 0..3 {
-                df[i][j] = -(k[i][0] * dr[0][j] + k[i][1] * dr[1][j]);
+                let uu = u[i] * u[j];
+                kp[i][j] = ce * uu + t / len * (f64::from(u8::from(i == j)) - uu);
             }
         }
-        df[0][2] += f[1];
-        df[1][2] -= f[0];
-        let mut out = [[0.0; 3]; 3];
-        for j in 0..3 {
-            out[0][j] = -df[0][j];
-            out[1][j] = -df[1][j];
-            out[2][j] = -(ax * df[1][j] - ay * df[0][j]);
+        point_stiffness(&kp, [t * u[0], t * u[1], t * u[2]], r)
+    }
+}
+
+/// The hawser is a point load at its fairlead (the fixed point P at z = 0,
+/// the fairlead at the height of G in body axes).
+impl MooringElement for Hawser {
+    fn load(&self, pose: &Pose) -> Result<ElementLoad> {
+        let (_, len, _) = self.geometry(pose);
+        Ok(ElementLoad {
+            wrench: self.wrench(pose),
+            tension_n: self.curve.tension(len - self.unstretched_length_m),
+        })
+    }
+
+    fn stiffness(&self, pose: &Pose) -> Result<Stiffness6> {
+        Ok(self.stiffness6(pose))
+    }
+
+    fn energy(&self, pose: &Pose) -> Result<f64> {
+        let (_, len, _) = self.geometry(pose);
+        Ok(self.curve.energy(len - self.unstretched_length_m))
+    }
+
+    fn connection_point_body_m(&self) -> Option<[f64; 3]> {
+        Some(self.fairlead_body())
+    }
+
+    /// The line carries the force as tension, pulling towards the fixed
+    /// point: the fairlead lies at P + (ℓ₀ + f⁻¹(|F|)) F/|F|.
+    fn holding_position(&self, heading_rad: f64, force_n: [f64; 2]) -> Option<[f64; 2]> {
+        let f = force_n[0].hypot(force_n[1]);
+        if !(f > 0.0) {
+            return None;
         }
-        out
+        let len = self.unstretched_length_m + self.curve.elongation_at(f);
+        let (s, c) = heading_rad.sin_cos();
+        let [ax, ay] = self.fairlead_m;
+        let fa = [
+            self.anchor_m[0] + len * force_n[0] / f,
+            self.anchor_m[1] + len * force_n[1] / f,
+        ];
+        Some([fa[0] - (c * ax - s * ay), fa[1] - (s * ax + c * ay)])
     }
 }
 

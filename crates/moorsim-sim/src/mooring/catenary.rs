@@ -34,7 +34,8 @@
 //! span is shorter than its grounded length at H → 0 lies slack: H = 0, the
 //! suspended part hangs vertically and V follows from Z_F alone.
 //!
-//! The unknowns (H, V_F) solve X = X_F, Z = Z_F by damped Newton with the
+//! The unknowns (H, V_F) solve X = X_F, Z = Z_F (to 1e-11 of the line
+//! length) by damped Newton with the
 //! analytic Jacobian ∂(X, Z)/∂(H, V_F) (forward-mode derivatives of the
 //! same expressions, exact), and by a bracketing fallback (bisection in H
 //! on the curve Z(H, V) = Z_F, which is monotone) should Newton stall. The
@@ -567,7 +568,7 @@ impl Catenary {
     /// Damped Newton on (H, V_F); None when it stalls or H collapses.
     pub(crate) fn newton(&self, xf: f64, zf: f64, name: &str) -> Result<Option<(f64, f64)>> {
         let (mut h, mut v) = self.initial_guess(xf, zf);
-        let tol = 1e-10 * self.length_m().max(xf.hypot(zf));
+        let tol = 1e-11 * self.length_m().max(xf.hypot(zf));
         let (mut rx, mut rz) = self.residual(h, v, xf, zf, name)?;
         for _ in 0..100 {
             let norm = rx.v.abs().max(rz.v.abs());
@@ -660,7 +661,7 @@ impl Catenary {
         if !self.on_seabed {
             return Ok(None);
         }
-        let h0 = 1e-9 * self.total_weight_n().abs().max(1.0);
+        let h0 = 1e-12 * self.total_weight_n().abs().max(1.0);
         let v = self.v_for_height(h0, zf, name)?;
         let wk = self.walk(h0, v, name)?;
         if wk.x.v < xf {
@@ -670,6 +671,22 @@ impl Catenary {
         sol.h_n = 0.0;
         sol.h_anchor_n = 0.0;
         sol.stiffness = [[0.0, 0.0], [0.0, 1.0 / wk.z.dv]];
+        // The suspended part hangs at X_F; the slack grounded part lies
+        // (not straight) between the anchor and the touchdown point.
+        for p in &mut sol.suspended {
+            p.top_m[0] = xf;
+            p.bottom_m[0] = xf;
+        }
+        let x_td = sol.suspended.last().map_or(xf, |p| p.bottom_m[0]);
+        let (x0, x1) = (
+            sol.grounded.last().map_or(0.0, |g| g.x_out_m),
+            sol.grounded.first().map_or(0.0, |g| g.x_in_m),
+        );
+        let squeeze = |x: f64| if x1 > x0 { x_td * (x - x0) / (x1 - x0) } else { 0.0 };
+        for g in &mut sol.grounded {
+            g.x_in_m = squeeze(g.x_in_m);
+            g.x_out_m = squeeze(g.x_out_m);
+        }
         Ok(Some(sol))
     }
 
@@ -816,9 +833,16 @@ impl Catenary {
             let vb = p.v_top_n - s.weight_n_m * p.length_m;
             for i in 0..=n {
                 let sl = p.length_m * i as f64 / n as f64;
-                let (dx, dz) =
-                    suspended_span(h, D::c(vb + s.weight_n_m * sl), D::c(sl), s.weight_n_m, s.ea_n);
-                pts.push([p.bottom_m[0] + dx.v, p.bottom_m[1] + dz.v]);
+                let (dx, dz) = if sol.slack {
+                    // Hanging vertically.
+                    let w = s.weight_n_m;
+                    (0.0, sl + (vb * sl + 0.5 * w * sl * sl) / s.ea_n)
+                } else {
+                    let (dx, dz) =
+                        suspended_span(h, D::c(vb + s.weight_n_m * sl), D::c(sl), s.weight_n_m, s.ea_n);
+                    (dx.v, dz.v)
+                };
+                pts.push([p.bottom_m[0] + dx, p.bottom_m[1] + dz]);
             }
         }
         pts.dedup();

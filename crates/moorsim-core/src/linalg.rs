@@ -9,7 +9,7 @@
 //!
 //! Larger or structured problems (eigenvalues, big systems) use `faer`.
 
-#![allow(clippy::needless_range_loop)] // index loops mirror the matrix algebra.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)] // index loops mirror the matrix algebra; `!(a > b)` also rejects NaN.
 
 use num_complex::Complex64;
 use std::ops::{Add, Div, Mul, Sub};

@@ -55,8 +55,11 @@ pub struct SimulationRecord {
     pub states: Vec<[f64; 6]>,
     /// Fairlead of the first line in earth axes [x_A(1), x_A(2)], m.
     pub fairlead_m: Vec<[f64; 2]>,
-    /// Total line tension (sum over lines), N.
+    /// Total hawser tension (sum over the hawsers), N.
     pub tension_n: Vec<f64>,
+    /// Each mooring element's tension (order of `SpmModel::mooring_elements`;
+    /// a turret's is its most loaded line), N.
+    pub element_tensions_n: Vec<Vec<f64>>,
     /// Length of the first line, m (NaN without lines).
     pub line_length_m: Vec<f64>,
     /// Direction of the first line from the fairlead relative to the bow,
@@ -134,6 +137,7 @@ pub fn simulate(
     let mut drift = Vec::with_capacity(states.len());
     let mut line_length_m = Vec::with_capacity(states.len());
     let mut line_angle_rad = Vec::with_capacity(states.len());
+    let mut element_tensions_n = Vec::with_capacity(states.len());
     for (k, y) in states.iter().enumerate() {
         let l = model.loads(k as f64 * dt_s, y);
         let first = l.lines.first();
@@ -142,12 +146,14 @@ pub fn simulate(
         line_angle_rad.push(first.map_or(f64::NAN, |s| s.angle_to_ship_rad));
         tension_n.push(l.lines.iter().fold(0.0, |sum, s| sum + s.tension_n));
         drift.push(l.drift);
+        element_tensions_n.push(l.element_tensions_n);
     }
     Ok(SimulationRecord {
         dt_s,
         states,
         fairlead_m,
         tension_n,
+        element_tensions_n,
         line_length_m,
         line_angle_rad,
         drift,

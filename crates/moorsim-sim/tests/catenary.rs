@@ -4,6 +4,8 @@
 //! inextensible catenary with touchdown; the solver over the whole reach of
 //! a line and its errors outside it.
 
+#![allow(clippy::needless_range_loop)] // index loops mirror the matrix algebra.
+
 use moorsim_sim::mooring::catenary::{Catenary, LineSegment};
 
 const G: f64 = 9.80665;

@@ -51,12 +51,14 @@ pub mod hawser;
 pub mod line;
 pub mod linear_spring;
 pub mod pose;
+pub mod spread;
 pub mod turret;
 
 pub use hawser::{Hawser, HawserCurve, HawserState};
 pub use line::{LineSegment, LineState, MooringLine};
 pub use linear_spring::LinearSpring;
 pub use pose::Pose;
+pub use spread::{SpreadMooring, principal_stiffness};
 pub use turret::Turret;
 
 use moorsim_core::error::Result;

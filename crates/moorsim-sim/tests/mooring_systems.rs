@@ -1,0 +1,172 @@
+//! Mooring systems: a symmetric spread mooring against the single-line
+//! solution it is built from, and the thesis tanker on a 9-line turret in
+//! the single point mooring model (equilibrium, stability, time domain).
+
+use moorsim_sim::equilibrium::find_equilibria;
+use moorsim_sim::mooring::catenary::{Catenary, LineSegment};
+use moorsim_sim::mooring::{
+    Element, MooringElement, MooringLine, Pose, SpreadMooring, Turret, principal_stiffness,
+};
+use moorsim_sim::spm_simulation::{SimulationMethod, simulate};
+use moorsim_sim::stability::{stability, stability_numerical};
+use moorsim_sim::wichers_tanker::{Loading, wind_current_model};
+
+const G: f64 = 9.80665;
+
+fn chain(l: f64, d: f64) -> LineSegment {
+    LineSegment {
+        length_m: l,
+        weight_n_m: 0.87 * 19.9e3 * d * d * G,
+        ea_n: 85.4e9 * d * d,
+        seabed_friction: 0.0,
+        mbl_n: None,
+    }
+}
+
+fn fan(
+    n_groups: usize,
+    per_group: usize,
+    radius_m: f64,
+    depth_m: f64,
+    fair_r_m: f64,
+    fair_z_m: f64,
+    seg: LineSegment,
+) -> Vec<MooringLine> {
+    let mut lines = Vec::new();
+    for g in 0..n_groups {
+        for k in 0..per_group {
+            let a = (360.0 * g as f64 / n_groups as f64 + 5.0 * (k as f64 - (per_group as f64 - 1.0) / 2.0))
+                .to_radians();
+            let (s, c) = a.sin_cos();
+            lines.push(MooringLine {
+                name: format!("mooring.line[{}]", lines.len()),
+                anchor_m: [radius_m * c, radius_m * s, -depth_m],
+                fairlead_body_m: [fair_r_m * c, fair_r_m * s, fair_z_m],
+                line: Catenary::single(seg),
+            });
+        }
+    }
+    lines
+}
+
+/// Three equal lines at 120°: no horizontal force at the centre, and an
+/// isotropic horizontal stiffness (3/2)(∂H/∂X_F + H/X_F) from the
+/// single-line in-plane solution (checked against MoorPy in
+/// tests/catenary.rs), to 1e-9; the offset under a steady force closes on
+/// the offset curve, and a small force gives F/k to 1e-3 (the stiffness
+/// changes by 0.5 % over the 0.7 m a 1 kN force gives these soft lines, so 10 N).
+#[test]
+fn symmetric_spread_mooring_offsets_and_stiffness() {
+    let seg = chain(700.0, 0.1);
+    let sys = SpreadMooring {
+        lines: fan(3, 1, 600.0, 150.0, 20.0, -10.0, seg),
+    };
+    let pose = Pose::planar(0.0, 0.0, 0.0);
+    let w = sys.load(&pose).unwrap().wrench;
+    let single = Catenary::single(seg).solve(580.0, 140.0, "line").unwrap();
+    assert!(w[0].hypot(w[1]) < 1e-6 * single.h_n);
+    let k = sys.stiffness(&pose).unwrap();
+    let expected = 1.5 * (single.stiffness[0][0] + single.h_n / 580.0);
+    for (kk, what) in [(k[0][0], "k11"), (k[1][1], "k22")] {
+        assert!(
+            (kk - expected).abs() < 1e-9 * expected,
+            "{what} {kk} vs {expected}"
+        );
+    }
+    assert!(k[0][1].abs() < 1e-9 * expected);
+    let (values, vectors) = principal_stiffness(&k).unwrap();
+    assert!(values.windows(2).all(|p| p[0] <= p[1]));
+    assert!(
+        vectors
+            .iter()
+            .all(|v| (v.iter().map(|x| x * x).sum::<f64>() - 1.0).abs() < 1e-12)
+    );
+    let free = [true, true, false, false, false, true];
+    let mut kb = [[0.0; 6]; 6];
+    kb[5][5] = 1e10;
+    let big = sys
+        .equilibrium(&pose, &[8.0e5, 0.0, 0.0, 0.0, 0.0, 0.0], &kb, free)
+        .unwrap();
+    let x = big.pose.position_m[0];
+    let curve = sys.offset_curve(&pose, 0.0, &[x]).unwrap();
+    assert!(
+        (curve[0][1] - 8.0e5).abs() < 1e-3,
+        "restoring at {x} m: {}",
+        curve[0][1]
+    );
+    let small = sys
+        .equilibrium(&pose, &[10.0, 0.0, 0.0, 0.0, 0.0, 0.0], &kb, free)
+        .unwrap();
+    let lin = 10.0 / expected;
+    assert!(
+        (small.pose.position_m[0] - lin).abs() < 1e-3 * lin,
+        "{} vs {lin}",
+        small.pose.position_m[0]
+    );
+    println!(
+        "3 lines: k = {expected:.6e} N/m; offset {x:.3} m under 800 kN; tensions {:?} N",
+        big.line_tensions_n
+    );
+}
+
+fn turret_model() -> moorsim_sim::spm_model::SpmModel {
+    // Thesis tanker (70 %T), 2 kn current and 60 kn wind from ahead.
+    let mut m = wind_current_model(Loading::Intermediate, 90.0, 1.03, 180.0, 30.9, 180.0).unwrap();
+    m.hawsers.clear();
+    m.elements.push(Element::Turret(Turret {
+        centre_body_m: [100.0, 0.0, 0.0],
+        lines: fan(3, 3, 1000.0, 82.5, 6.0, -10.0, chain(1050.0, 0.12)),
+    }));
+    m
+}
+
+/// The turret replaces the hawser: the tanker weathervanes about it into
+/// the co-linear environment (heading 0 by the symmetry of the pattern
+/// about x), the static balance closes, the analytical linearisation
+/// (analytic line stiffness) and the central-difference Jacobian of the
+/// full model give the same eigenvalues (to 1e-4 of their size: the
+/// differences are O(h²) with h = 1 mm), and a 10-minute simulation from
+/// the equilibrium stays there with finite line tensions.
+#[test]
+fn tanker_on_a_nine_line_turret() {
+    let m = turret_model();
+    m.validate().unwrap();
+    let eqs = find_equilibria(&m, 72).unwrap();
+    let eq = eqs
+        .iter()
+        .min_by(|a, b| a.heading_rad.abs().total_cmp(&b.heading_rad.abs()))
+        .unwrap();
+    println!(
+        "turret: heading {:.6} deg, G at {:?}, residual {:.3e}, tensions {:?}",
+        eq.heading_rad.to_degrees(),
+        eq.position_m,
+        eq.residual,
+        eq.element_tensions_n
+    );
+    assert!(eq.heading_rad.abs() < 1e-6 && eq.position_m[1].abs() < 1e-3);
+    assert!(eq.residual < 1e-2, "residual {}", eq.residual);
+    let a = stability(&m, eq).unwrap();
+    let n = stability_numerical(&m, eq).unwrap();
+    let mut ea = a.eigenvalues.clone();
+    let mut en = n.eigenvalues.clone();
+    let key = |z: &num_complex::Complex64| (z.re, z.im);
+    ea.sort_by(|p, q| key(p).partial_cmp(&key(q)).unwrap());
+    en.sort_by(|p, q| key(p).partial_cmp(&key(q)).unwrap());
+    let scale = ea.iter().fold(0.0f64, |s, z| s.max(z.norm()));
+    for (x, y) in ea.iter().zip(&en) {
+        assert!((x - y).norm() < 1e-4 * scale, "analytical {x} vs numerical {y}");
+    }
+    println!(
+        "turret: {} (max growth {:.3e} 1/s)",
+        a.class.name(),
+        a.max_growth_rate_1_s
+    );
+    let rec = simulate(&m, eq.state(), 600.0, 5.0, SimulationMethod::Rk4 { step_s: 1.0 }).unwrap();
+    let last = rec.states.last().unwrap();
+    assert!((last[0] - eq.position_m[0]).abs() < 1e-2 && last[2].abs() < 1e-6);
+    assert!(
+        rec.element_tensions_n
+            .iter()
+            .all(|t| t[0].is_finite() && t[0] > 0.0)
+    );
+}

@@ -195,6 +195,7 @@ impl SpmModel {
                 Element::Spring(k) => k.validate("mooring.spring")?,
                 Element::Line(l) => l.line.validate(&l.name)?,
                 Element::Turret(t) => t.lines.iter().try_for_each(|l| l.line.validate(&l.name))?,
+                Element::Spread(t) => t.lines.iter().try_for_each(|l| l.line.validate(&l.name))?,
                 Element::Hawser(_) => {}
             }
         }

@@ -125,11 +125,17 @@ fn lines_agree_with_moorpy_within_0_1_percent() {
             s.grounded_length_m,
             r.lbot
         );
+        let worst = diffs.iter().fold(0.0f64, |m, d| m.max(d.1));
+        println!("  largest difference {worst:.2e} (forces / fairlead tension, length / line length)");
         for (what, d) in diffs {
             assert!(d < 1e-3, "{}: {what} differs by {:.3e} (relative)", r.name, d);
         }
         if let Some(k) = r.k {
             let scale = k.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+            let kd = (0..4).fold(0.0f64, |m, n| {
+                m.max(rel(s.stiffness[n / 2][n % 2], k[n / 2][n % 2], scale))
+            });
+            println!("  stiffness: largest difference {kd:.2e} of the largest entry");
             for i in 0..2 {
                 for j in 0..2 {
                     println!("  K[{i}][{j}] {:.6e} (MoorPy {:.6e})", s.stiffness[i][j], k[i][j]);

@@ -249,6 +249,8 @@ pub enum Element {
     Line(MooringLine),
     /// Catenary lines on a weathervaning turret.
     Turret(Turret),
+    /// Catenary lines on the hull.
+    Spread(SpreadMooring),
 }
 
 impl Element {
@@ -258,6 +260,7 @@ impl Element {
             Element::Spring(e) => e,
             Element::Line(e) => e,
             Element::Turret(e) => e,
+            Element::Spread(e) => e,
         }
     }
 }

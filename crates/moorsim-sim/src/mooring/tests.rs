@@ -129,8 +129,12 @@ fn cases() -> Vec<(&'static str, Element, Pose, bool)> {
             })
             .collect(),
     };
+    let spread = SpreadMooring {
+        lines: vec![suspended.clone(), touchdown.clone(), multi.clone()],
+    };
     vec![
         ("hawser", Element::Hawser(hawser), pose, true),
+        ("spread, 3 lines", Element::Spread(spread), pose, true),
         ("linear spring", Element::Spring(spring), pose, true),
         (
             "suspended line (anchor uplift)",
@@ -227,7 +231,7 @@ fn every_conservative_element_wrench_is_minus_the_gradient_of_its_energy() {
 /// a pose whose G is moved to Q, the body points shifted by −d).
 #[test]
 fn stiffness_about_another_point_is_the_transformed_one() {
-    let (_, e, pose, _) = cases().swap_remove(5);
+    let (_, e, pose, _) = cases().swap_remove(7);
     let Element::Line(l) = e else { unreachable!() };
     let q_body = [-20.0, 7.0, 3.0];
     let d = pose.arm(q_body);

@@ -13,9 +13,9 @@ cases = [
     ("touchdown_friction", 600.0, 150.0, 700.0, 0.05),
     ("nearly_slack", 660.0, 150.0, 800.0, 0.0),
 ]
-for rnd in range(3):
+for rnd in range(2):
     for name, xf, zf, l, cb in cases:
-        n = 2000
+        n = 200
         t0 = time.perf_counter()
         for _ in range(n):
             catenary(xf, zf, l, EA, W, CB=cb)

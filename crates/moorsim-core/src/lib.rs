@@ -11,6 +11,7 @@ pub mod environment;
 pub mod error;
 pub mod interp;
 pub mod quadrature;
+pub mod regular_file;
 pub mod spectral;
 pub mod stats;
 pub mod table_io;
@@ -18,3 +19,4 @@ pub mod units;
 
 pub use environment::{SpectralDensity, Water, WaterDepth};
 pub use error::{Error, Result};
+pub use regular_file::{DEFAULT_MAX_DATA_FILE_BYTES, read_regular_file, read_regular_text};

@@ -153,10 +153,11 @@ impl DriftDampingTable {
 
     /// Mean drift damping B̄₁ = 2∫S(ω)D(ω)dω, N·s/m (eq. 4.2.1.5), by
     /// adaptive quadrature over the spectrum band split at the table nodes.
-    pub fn mean_damping_n_s_m(&self, spectrum: &dyn SpectralDensity) -> f64 {
+    pub fn mean_damping_n_s_m(&self, spectrum: &dyn SpectralDensity) -> Result<f64> {
         let (lo, hi) = spectrum.band_rad_s();
         let f = |w: f64| 2.0 * spectrum.density(w) * self.curve.eval(w);
-        integrate_split(&f, lo, hi, self.curve.omega_rad_s())
+        let what = "mean drift damping 2∫S(ω)D(ω)dω (check the wave spectrum and the drift damping table)";
+        integrate_split(&f, lo, hi, self.curve.omega_rad_s(), what)
     }
 
     /// Mean drift damping of a component set, B̄₁ = Σ ζ_i² D(ω_i), N·s/m
@@ -437,7 +438,7 @@ mod tests {
             t1_s: 10.8,
             band: (0.2, 2.5),
         };
-        let b = d.mean_damping_n_s_m(&s);
+        let b = d.mean_damping_n_s_m(&s).unwrap();
         // Clamp below and above: D between 1.80 and 2.06 tf·s/m³, so B̄1 lies between
         // 1.80·Hs²/8 and 2.06·Hs²/8 (m0 ≈ Hs²/16, 2 m0 = Hs²/8).
         let (lo, hi) = (1.80 * 11.5f64.powi(2) / 8.0, 2.06 * 11.5f64.powi(2) / 8.0);

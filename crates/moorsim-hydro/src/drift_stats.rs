@@ -13,15 +13,24 @@
 //! frequencies (where the interpolant has kinks) so each piece is smooth.
 
 use moorsim_core::environment::SpectralDensity;
+use moorsim_core::error::{Error, Result};
 use moorsim_core::quadrature::adaptive_simpson;
 use moorsim_waves::WaveComponents;
 
 use crate::qtf::{PairTransfer, QtfCurve};
 
-/// ∫ f over [a, b], split at `breaks` inside the interval.
-pub(crate) fn integrate_split(f: &dyn Fn(f64) -> f64, a: f64, b: f64, breaks: &[f64]) -> f64 {
+/// ∫ f over [a, b], split at `breaks` inside the interval. `what` names the
+/// integral and the inputs it comes from in an error (a non-finite integrand,
+/// e.g. from an absurd wave height or table value).
+pub(crate) fn integrate_split(
+    f: &dyn Fn(f64) -> f64,
+    a: f64,
+    b: f64,
+    breaks: &[f64],
+    what: &str,
+) -> Result<f64> {
     if !(b > a) {
-        return 0.0;
+        return Ok(0.0);
     }
     let mut pts = vec![a];
     pts.extend(breaks.iter().copied().filter(|&x| x > a && x < b));
@@ -32,18 +41,20 @@ pub(crate) fn integrate_split(f: &dyn Fn(f64) -> f64, a: f64, b: f64, breaks: &[
             if w[1] > w[0] {
                 adaptive_simpson(f, w[0], w[1], 1e-8)
             } else {
-                0.0
+                Ok(0.0)
             }
         })
-        .sum()
+        .sum::<Result<f64>>()
+        .map_err(|e| Error::invalid(what, e.to_string()))
 }
 
 /// Mean drift force in irregular waves, X̄ = 2∫S(ω) P(ω, ω) dω (N, or N·m
 /// for yaw).
-pub fn mean_drift_force(diagonal: &QtfCurve, spectrum: &dyn SpectralDensity) -> f64 {
+pub fn mean_drift_force(diagonal: &QtfCurve, spectrum: &dyn SpectralDensity) -> Result<f64> {
     let (lo, hi) = spectrum.band_rad_s();
     let f = |w: f64| 2.0 * spectrum.density(w) * diagonal.eval(w);
-    integrate_split(&f, lo, hi, diagonal.omega_rad_s())
+    let what = "mean drift force 2∫S(ω)P(ω,ω)dω (check the wave spectrum and the drift QTF table)";
+    integrate_split(&f, lo, hi, diagonal.omega_rad_s(), what)
 }
 
 /// Mean drift force of a component set, X̄ = Σ ζ_i² P(ω_i, ω_i).
@@ -64,7 +75,7 @@ pub fn drift_force_spectrum(
     spectrum: &dyn SpectralDensity,
     mu_rad_s: f64,
     breaks: &[f64],
-) -> f64 {
+) -> Result<f64> {
     let (lo, hi) = spectrum.band_rad_s();
     let mu = mu_rad_s.abs();
     let f = |w: f64| {
@@ -76,7 +87,10 @@ pub fn drift_force_spectrum(
     let mut b: Vec<f64> = breaks.to_vec();
     b.extend(breaks.iter().map(|x| x - mu));
     b.extend(breaks.iter().map(|x| x - 0.5 * mu));
-    integrate_split(&f, lo, hi - mu, &b)
+    let what = format!(
+        "drift-force spectrum S_X(μ = {mu} rad/s) = 8∫S(ω)S(ω+μ)T²dω (check the wave spectrum and the drift QTF table)"
+    );
+    integrate_split(&f, lo, hi - mu, &b, &what)
 }
 
 #[cfg(test)]
@@ -115,7 +129,7 @@ pub(crate) mod tests {
             t1_s: 11.0,
             band: (0.2, 2.5),
         };
-        let m0 = adaptive_simpson(|w| s.density(w), 0.2, 2.5, 1e-10);
+        let m0 = adaptive_simpson(|w| s.density(w), 0.2, 2.5, 1e-10).unwrap();
         assert!((4.0 * m0.sqrt() - 8.0).abs() < 0.02, "{}", 4.0 * m0.sqrt());
     }
 
@@ -127,7 +141,7 @@ pub(crate) mod tests {
             t1_s: 10.8,
             band: (0.2, 2.5),
         };
-        let x = mean_drift_force(&curve, &s);
+        let x = mean_drift_force(&curve, &s).unwrap();
         let dw = 0.0005;
         let comps = WaveComponents {
             components: (0..4600)
@@ -166,7 +180,7 @@ pub(crate) mod tests {
         let nmu = 240;
         let dmu = (hi - lo) / nmu as f64;
         let sx: Vec<f64> = (0..=nmu)
-            .map(|k| drift_force_spectrum(&composed, &s, k as f64 * dmu, curve.omega_rad_s()))
+            .map(|k| drift_force_spectrum(&composed, &s, k as f64 * dmu, curve.omega_rad_s()).unwrap())
             .collect();
         let var_theory = simpson_uniform(dmu, &sx);
         // Components: ω_i = n_i δω, ζ_i = √(2SΔω) with Δω = 2δω; the QTF matrix
@@ -234,13 +248,14 @@ pub(crate) mod tests {
             band: (0.2, 2.5),
         };
         let composed = ComposedQtf::new(curve.clone(), QtfComposition::Newman);
-        let a = drift_force_spectrum(&composed, &s, 0.0, curve.omega_rad_s());
+        let a = drift_force_spectrum(&composed, &s, 0.0, curve.omega_rad_s()).unwrap();
         let b = adaptive_simpson(
             |w| 8.0 * s.density(w).powi(2) * curve.eval(w).powi(2),
             0.2,
             2.5,
             1e-10,
-        );
+        )
+        .unwrap();
         assert!(((a - b) / b).abs() < 1e-6);
     }
 }

@@ -180,7 +180,8 @@ mod tests {
             ap,
             fp,
             1e-9,
-        );
+        )
+        .unwrap();
         assert!((molin[1] - k * 0.8 * m_ref).abs() < 1e-6 * molin[1].abs());
         let obo = viscous_dynamic(StripCurrentModel::Obokata1983, &f, 0.8, &c2);
         let o_ref = moorsim_core::quadrature::adaptive_simpson(
@@ -191,7 +192,8 @@ mod tests {
             ap,
             fp,
             1e-9,
-        );
+        )
+        .unwrap();
         assert!(
             (obo[1] - k * o_ref).abs() < 1e-6 * obo[1].abs(),
             "{} vs {}",

@@ -149,7 +149,10 @@ impl HawserCurve {
         knots.push(e);
         let mut total = 0.0;
         for w in knots.windows(2) {
-            total += moorsim_core::quadrature::adaptive_simpson(|x| self.tension(x), w[0], w[1], 1e-12);
+            // Cubic pieces with finite knots (checked when the curve was built):
+            // the quadrature cannot fail; NaN (never a panic) if it ever did.
+            total += moorsim_core::quadrature::adaptive_simpson(|x| self.tension(x), w[0], w[1], 1e-12)
+                .unwrap_or(f64::NAN);
         }
         total
     }

@@ -2,20 +2,23 @@
 //!
 //! Response per unit drift force (§4.2.1):
 //! |x/X|(μ) = 1/√((c₁₁ − mμ²)² + B²μ²), m = M + a₁₁, B = B₁₁ + B̄₁.
-//! Variance σ² = ∫₀^∞ S_X(μ)|x/X|² dμ (eq. 4.2.1.2), evaluated here by
-//! adaptive quadrature after the substitution μ = μ₁ + γ tan θ,
-//! γ = B/(2m) (the half width of the resonance peak), which turns the
-//! near-Lorentzian peak into a smooth function of θ — the peak is only
-//! ζμ₁ ≈ 0.06 μ₁ wide, so a plain grid in μ would need thousands of points.
+//! Variance σ² = ∫₀^∞ S_X(μ)|x/X|² dμ (eq. 4.2.1.2). The peak at μ₁ is only
+//! γ = B/(2m) wide (ζμ₁ ≈ 0.06 μ₁ in the thesis, and as narrow as a user's
+//! damping makes it), so it is split off and integrated in closed form: with
+//! the exact factorisation |x/X|² = R(μ)/((μ − ω_d)² + γ²), ω_d = √(μ₁² − γ²),
+//! the smooth factor S_X R is taken at ω_d times the Lorentzian's closed-form
+//! integral, and only the bounded remainder and the smooth flanks are
+//! integrated numerically (see `resonance_integral`); the cost does not grow
+//! as the damping falls, and σ stays finite down to B ≈ 1e-300 N·s/m.
 //! Narrow-band approximation (eqs. 4.2.1.3–4.2.1.4, after Pinkster):
-//! σ² ≈ π S_X(μ₁)/(2 B c₁₁), exact for white S_X.
+//! σ² ≈ π S_X(μ₁)/(2 B c₁₁), exact for white S_X (∫₀^∞|x/X|²dμ = π/(2Bc₁₁)).
 //! Tucker's statistical uncertainty of the variance of a record of length
 //! T_D (eqs. 4.2.4.3–4.2.4.7): σ²_{σ²} = (2π/T_D)∫S_x² dμ, and for low
 //! damping σ_{σ²}/σ² = 1/√(T_D μ₁ δ′), δ′ = B/B_cr, B_cr = 2√(c₁₁ m).
 
 use moorsim_core::error::{Error, Result, require_non_negative, require_positive};
 use moorsim_core::interp::Table1d;
-use moorsim_core::quadrature::adaptive_simpson;
+use moorsim_core::quadrature::{AdaptiveTolerance, adaptive_simpson_with};
 
 /// Inputs of the spectral surge analysis (SI).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -200,45 +203,206 @@ pub fn response_spectrum(
         .collect()
 }
 
-/// ∫ S_X(μ)^p |H(μ)|^(2p) dμ over the spectrum's support, p = 1 or 2, by the
-/// resonance substitution μ = μ₁ + γ tan θ.
-fn resonance_integral(
+/// A damped 1-DOF oscillator m ẍ + b ẋ + c x = X: |H(μ)|² = 1/((c − mμ²)² + b²μ²).
+#[derive(Debug, Clone, Copy)]
+struct Oscillator {
     m: f64,
     c: f64,
     b: f64,
+}
+
+impl Oscillator {
+    /// |x/X|²(μ), m²/N².
+    fn h2(&self, mu: f64) -> f64 {
+        let re = self.c - self.m * mu * mu;
+        let im = self.b * mu;
+        1.0 / (re * re + im * im)
+    }
+
+    /// μ₁ = √(c/m), rad/s.
+    fn natural(&self) -> f64 {
+        (self.c / self.m).sqrt()
+    }
+
+    /// γ = b/(2m), the half width of the resonance peak, rad/s.
+    fn half_width(&self) -> f64 {
+        self.b / (2.0 * self.m)
+    }
+}
+
+/// ∫ (S_X|H|²)^p dμ = `direct` + `peak_scaled`/γ^(2p−1): the resonance
+/// window is held in units that stay finite as γ → 0.
+#[derive(Debug, Clone, Copy)]
+struct SplitIntegral {
+    direct: f64,
+    peak_scaled: f64,
+    gamma: f64,
+    power: i32,
+}
+
+impl SplitIntegral {
+    fn value(&self) -> f64 {
+        self.direct + self.peak_scaled / self.gamma.powi(2 * self.power - 1)
+    }
+
+    /// √value, finite where the value itself overflows (σ from σ²).
+    fn sqrt_value(&self) -> f64 {
+        let v = self.value();
+        if v.is_finite() {
+            v.sqrt()
+        } else {
+            self.peak_scaled.sqrt() / self.gamma.powi(2 * self.power - 1).sqrt()
+        }
+    }
+}
+
+/// Relative tolerance of the numerical parts of the resonance integral.
+const RESONANCE_REL_TOL: f64 = 1e-10;
+
+/// ∫ S_X(μ)^p |H(μ)|^(2p) dμ over the spectrum's support, p = 1 or 2.
+///
+/// For a light damping (γ = b/(2m) < μ₁/2) the factorisation
+/// |H|² = R(μ) L(μ), L = 1/((μ − ω_d)² + γ²), R = 1/(m²((μ + ω_d)² + γ²)),
+/// ω_d = √(μ₁² − γ²) (exact: the poles of H are ±ω_d + iγ) isolates the peak.
+/// With F = (S_X R)^p, on the window |μ − ω_d| ≤ w = ω_d/2
+/// ∫ F L^p dμ = F(ω_d) ∫₋w^w L^p dt + ∫₀^w [F(ω_d+t) + F(ω_d−t) − 2F(ω_d)] L^p dt,
+/// the first term in closed form (∫L dt = (2/γ) atan(w/γ); ∫L² dt = (w/(w²+γ²)
+/// + atan(w/γ)/γ)/γ²) and the second smooth and bounded (it is O(F″ t²) L^p),
+/// integrated numerically on pieces split at t = w 2⁻ᵏ down to γ; outside the
+/// window the integrand is smooth and integrated directly. As γ → 0 the first
+/// term tends to π S_X(μ₁)/(2bc) for p = 1 (the narrow-band formula, Wichers
+/// eq. 4.2.1.4), and the cost is bounded by ~64 pieces whatever the damping.
+/// A broad peak (γ ≥ μ₁/2) is integrated directly, split at c/b, μ₁ and 2γ.
+fn resonance_integral(
+    osc: &Oscillator,
     spectrum: &DriftForceSpectrum<'_>,
     intervals: &[(f64, f64)],
     power: i32,
-) -> f64 {
-    let mu1 = (c / m).sqrt();
-    let gamma = b / (2.0 * m);
-    let theta_of = |mu: f64| {
-        if mu.is_infinite() {
-            std::f64::consts::FRAC_PI_2
-        } else {
-            ((mu - mu1) / gamma).atan()
-        }
+) -> Result<SplitIntegral> {
+    let (mu1, gamma) = (osc.natural(), osc.half_width());
+    let g = |mu: f64| (spectrum.density_n2_s(mu) * osc.h2(mu)).powi(power);
+    if !(gamma < 0.5 * mu1) {
+        let scales = [osc.c / osc.b, mu1, 2.0 * gamma];
+        let direct = integrate_outside(&g, &split_at(intervals, &scales), None, mu1)?;
+        return Ok(SplitIntegral {
+            direct,
+            peak_scaled: 0.0,
+            gamma: 1.0,
+            power,
+        });
+    }
+    if gamma == 0.0 {
+        return Err(Error::invalid(
+            "surge_spectral damping",
+            format!(
+                "B/(2m) = {} N·s/m / (2·{} kg) underflows to 0: the damping is too small to resolve the resonance",
+                osc.b, osc.m
+            ),
+        ));
+    }
+    let wd = ((mu1 - gamma) * (mu1 + gamma)).sqrt();
+    let w = 0.5 * wd;
+    let direct = integrate_outside(&g, intervals, Some((wd - w, wd + w)), mu1)?;
+    let r = |mu: f64| 1.0 / ((osc.m * (mu + wd)).powi(2) + (0.5 * osc.b).powi(2));
+    let f = |mu: f64| (spectrum.density_n2_s(mu) * r(mu)).powi(power);
+    let f0 = f(wd);
+    let t_ratio = w / gamma;
+    let closed = f0
+        * match power {
+            1 => 2.0 * t_ratio.atan(),
+            _ => 1.0 / (t_ratio + 1.0 / t_ratio) + t_ratio.atan(),
+        };
+    let fold = |t: f64| (f(wd + t) + f(wd - t) - 2.0 * f0) / ((t / gamma).powi(2) + 1.0).powi(power);
+    let scale = closed.abs() + direct.abs() * gamma.powi(2 * power - 1);
+    let tol = AdaptiveTolerance {
+        absolute: 1e-13 * gamma * scale,
+        ..AdaptiveTolerance::relative(RESONANCE_REL_TOL)
     };
-    let integrand = |theta: f64| {
-        let (s, co) = theta.sin_cos();
-        if co <= 0.0 {
-            return 0.0;
-        }
-        let mu = mu1 + gamma * s / co;
-        let h2 = rao_per_unit_force(m, c, b, mu).powi(2);
-        let v = (spectrum.density_n2_s(mu) * h2).powi(power) * gamma / (co * co);
-        if v.is_finite() { v } else { 0.0 }
-    };
-    intervals
+    let mut cuts: Vec<f64> = intervals
         .iter()
-        .map(|&(lo, hi)| {
-            let (a, z) = (theta_of(lo), theta_of(hi));
-            // Stay a hair inside the ends so a band's density is sampled on
-            // its own side of a discontinuity.
-            let eps = 1e-12 * (z - a);
-            adaptive_simpson(integrand, a + eps, z - eps, 1e-11)
-        })
-        .sum()
+        .flat_map(|&(lo, hi)| [lo, hi])
+        .map(|e| (e - wd).abs())
+        .filter(|d| *d > 0.0 && *d < w)
+        .collect();
+    let levels = (t_ratio.log2().ceil() as i32 + 2).clamp(1, 64);
+    cuts.extend((0..=levels).map(|k| w * 0.5f64.powi(k)));
+    cuts.push(0.0);
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    let mut folded = 0.0;
+    for piece in cuts.windows(2) {
+        folded += adaptive_simpson_with(fold, piece[0], piece[1], &tol)?;
+    }
+    Ok(SplitIntegral {
+        direct,
+        peak_scaled: closed + folded / gamma,
+        gamma,
+        power,
+    })
+}
+
+/// `intervals` split at the positive `points` inside them.
+fn split_at(intervals: &[(f64, f64)], points: &[f64]) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(intervals.len() + points.len());
+    for &(lo, hi) in intervals {
+        let mut cuts: Vec<f64> = points
+            .iter()
+            .copied()
+            .filter(|p| p.is_finite() && *p > lo && *p < hi)
+            .collect();
+        cuts.sort_by(f64::total_cmp);
+        let mut start = lo;
+        for c in cuts {
+            out.push((start, c));
+            start = c;
+        }
+        out.push((start, hi));
+    }
+    out
+}
+
+/// ∫ g over `intervals` minus the open `window`; an infinite upper end is
+/// mapped to a finite one by μ = A/u beyond A = max(lower end, μ₁).
+fn integrate_outside(
+    g: &dyn Fn(f64) -> f64,
+    intervals: &[(f64, f64)],
+    window: Option<(f64, f64)>,
+    mu1: f64,
+) -> Result<f64> {
+    let mut pieces = Vec::new();
+    for &(lo, hi) in intervals {
+        match window {
+            Some((wl, wh)) => {
+                if lo < wl {
+                    pieces.push((lo, hi.min(wl)));
+                }
+                if hi > wh {
+                    pieces.push((lo.max(wh), hi));
+                }
+            }
+            None => pieces.push((lo, hi)),
+        }
+    }
+    let tol = AdaptiveTolerance::relative(RESONANCE_REL_TOL);
+    let mut total = 0.0;
+    for (lo, hi) in pieces {
+        if hi.is_finite() {
+            total += adaptive_simpson_with(g, lo, hi, &tol)?;
+        } else {
+            let a = lo.max(mu1);
+            if lo < a {
+                total += adaptive_simpson_with(g, lo, a, &tol)?;
+            }
+            // dμ = (μ²/a) du; g(μ) → 0 as μ → ∞, and 0 stays 0 where μ² overflows.
+            let tail = |u: f64| {
+                let mu = a / u;
+                let v = if u > 0.0 && mu.is_finite() { g(mu) } else { 0.0 };
+                if v == 0.0 { 0.0 } else { v * (mu / a) * mu }
+            };
+            total += adaptive_simpson_with(tail, 0.0, 1.0, &tol)?;
+        }
+    }
+    Ok(total)
 }
 
 /// The spectral surge analysis (§4.2.1, §4.2.4).
@@ -264,27 +428,24 @@ pub fn surge_spectral(
             format!("S_X(μ₁ = {mu1} rad/s) = {s_at} is not a finite value >= 0"),
         ));
     }
-    let var = resonance_integral(m, c, b, spectrum, &intervals, 1);
-    let var_without = resonance_integral(m, c, b11, spectrum, &intervals, 1);
-    let int_sx2 = resonance_integral(m, c, b, spectrum, &intervals, 2);
-    if !(var.is_finite() && var_without.is_finite() && int_sx2.is_finite()) {
-        return Err(Error::invalid(
-            "drift-force spectrum",
-            "the response variance is not finite",
-        ));
-    }
-    let narrow = |bb: f64| (std::f64::consts::PI * s_at / (2.0 * bb * c)).sqrt();
+    let integral = |bb: f64, power: i32| {
+        resonance_integral(&Oscillator { m, c, b: bb }, spectrum, &intervals, power).map_err(|e| {
+            Error::invalid(
+                "surge_spectral response integral",
+                format!("{e}; check the drift-force spectrum and the damping (B = {bb} N·s/m)"),
+            )
+        })
+    };
+    let var = integral(b, 1)?;
+    let var_without = integral(b11, 1)?;
+    let sx2 = integral(b, 2)?;
+    let narrow = |bb: f64| (std::f64::consts::PI * s_at / (2.0 * c)).sqrt() / bb.sqrt();
     let b_cr = 2.0 * (c * m).sqrt();
     let delta_p = b / b_cr;
-    let tucker_general = if var > 0.0 {
-        (2.0 * std::f64::consts::PI / t_d * int_sx2).sqrt() / var
-    } else {
-        0.0
-    };
-    Ok(SurgeSpectralResult {
-        sigma_m: var.sqrt(),
+    let result = SurgeSpectralResult {
+        sigma_m: var.sqrt_value(),
         sigma_narrowband_m: narrow(b),
-        sigma_without_drift_damping_m: var_without.sqrt(),
+        sigma_without_drift_damping_m: var_without.sqrt_value(),
         sigma_narrowband_without_drift_damping_m: narrow(b11),
         natural_period_s: 2.0 * std::f64::consts::PI / mu1,
         natural_frequency_rad_s: mu1,
@@ -292,9 +453,54 @@ pub fn surge_spectral(
         mean_drift_damping_n_s_m: b1,
         critical_damping_n_s_m: b_cr,
         damping_ratio: delta_p,
-        variance_relative_uncertainty: tucker_general,
+        variance_relative_uncertainty: tucker_general(&var, &sx2, t_d),
         variance_relative_uncertainty_narrowband: 1.0 / (t_d * mu1 * delta_p).sqrt(),
-    })
+    };
+    require_finite_result(&result, b, c)?;
+    Ok(result)
+}
+
+/// Tucker's σ_{σ²}/σ² = √((2π/T_D)∫S_x²dμ)/σ² (eq. 4.2.4.3); where the
+/// integrals overflow (γ → 0) from their peak parts, ∫S_x²/σ⁴ = J₂/(γJ₁²).
+fn tucker_general(var: &SplitIntegral, sx2: &SplitIntegral, t_d: f64) -> f64 {
+    let k = 2.0 * std::f64::consts::PI / t_d;
+    let (i1, i2) = (var.value(), sx2.value());
+    if i1.is_finite() && i2.is_finite() {
+        if i1 > 0.0 { (k * i2).sqrt() / i1 } else { 0.0 }
+    } else {
+        (k * sx2.peak_scaled).sqrt() / var.gamma.sqrt() / var.peak_scaled
+    }
+}
+
+/// Every number of the result finite, or an error naming the inputs that drive it.
+fn require_finite_result(r: &SurgeSpectralResult, b: f64, c: f64) -> Result<()> {
+    let values = [
+        ("sigma_m", r.sigma_m),
+        ("sigma_narrowband_m", r.sigma_narrowband_m),
+        ("sigma_without_drift_damping_m", r.sigma_without_drift_damping_m),
+        (
+            "sigma_narrowband_without_drift_damping_m",
+            r.sigma_narrowband_without_drift_damping_m,
+        ),
+        ("natural_period_s", r.natural_period_s),
+        ("variance_relative_uncertainty", r.variance_relative_uncertainty),
+        (
+            "variance_relative_uncertainty_narrowband",
+            r.variance_relative_uncertainty_narrowband,
+        ),
+    ];
+    match values.iter().find(|(_, v)| !v.is_finite()) {
+        None => Ok(()),
+        Some((name, v)) => Err(Error::invalid(
+            "surge_spectral",
+            format!(
+                "{name} = {v}: with the stiffness c = {c} N/m, the damping B = {b} N·s/m and S_X(μ₁) = {} N²·s \
+                 the response is not a finite number; the damping or the stiffness is too small, or the \
+                 drift-force spectrum too large",
+                r.drift_force_spectrum_at_natural_n2_s
+            ),
+        )),
+    }
 }
 
 #[cfg(test)]
@@ -420,5 +626,113 @@ mod tests {
             upper_rad_s: 0.05,
         };
         assert!(surge_spectral(&i, &band).is_err());
+    }
+
+    /// σ and Tucker's general σ_{σ²}/σ² against mpmath's 40-digit tanh-sinh
+    /// quadrature (tests/data/surge_resonance_mpmath.py, an independent
+    /// algorithm), from the thesis' damping down to 0.01 N·s/m (ζ = 3e-9; the
+    /// old tan-substitution ran for minutes there). Linear S_X table of
+    /// `tabulated_spectrum_integral_matches_fine_trapezoid` and white S_X.
+    /// Tolerance 1e-8: the numerical parts are integrated to 1e-10.
+    #[test]
+    fn low_damping_matches_the_mpmath_reference() {
+        const REFERENCE: [(bool, f64, f64, f64); 8] = [
+            (true, 717_356.4475, 13.312_578_437_7, 0.282_486_911_110_363),
+            (true, 1000.0, 355.301_504_850_195, 7.548_497_620_966_02),
+            (true, 1.0, 11_235.561_966_039_1, 238.706_920_365_249),
+            (true, 0.01, 112_355.619_084_108, 2_387.069_228_139_45),
+            (false, 717_356.4475, 14.470_915_833_188_9, 0.283_949_246_440_332),
+            (false, 1000.0, 387.581_929_619_725, 7.548_575_804_568_31),
+            (false, 1.0, 12_256.416_775_214_1, 238.706_922_838_683),
+            (false, 0.01, 122_564.167_752_141, 2_387.069_228_386_79),
+        ];
+        let s0 = 132_625.0 * tf_to_n(1.0).powi(2);
+        let x: Vec<f64> = (0..=10).map(|i| i as f64 * 0.01).collect();
+        let y: Vec<f64> = x.iter().map(|m| s0 * (1.0 - 7.0 * m)).collect();
+        let t = Table1d::new(x, y, Interpolation::Linear, Extrapolation::Zero, "S_X").unwrap();
+        for (tabulated, b, sigma, tucker) in REFERENCE {
+            let inp = SurgeSpectralInput {
+                linear_damping_n_s_m: b,
+                drift_damping_n_s_m: 0.0,
+                ..input(0.0)
+            };
+            let spectrum = if tabulated {
+                DriftForceSpectrum::Table(&t)
+            } else {
+                DriftForceSpectrum::Constant(s0)
+            };
+            let r = surge_spectral(&inp, &spectrum).unwrap();
+            eprintln!(
+                "table {tabulated} B = {b}: σ = {} m (mpmath {sigma}), Tucker {} (mpmath {tucker})",
+                r.sigma_m, r.variance_relative_uncertainty
+            );
+            assert!((r.sigma_m / sigma - 1.0).abs() < 1e-8, "{tabulated} {b}: {r:?}");
+            assert!(
+                (r.variance_relative_uncertainty / tucker - 1.0).abs() < 1e-8,
+                "{tabulated} {b}: {r:?}"
+            );
+        }
+    }
+
+    /// Down to B = 1e-300 N·s/m σ is finite and tends to the narrow-band
+    /// σ = √(πS_X(μ₁)/(2Bc)) (exact for white S_X; for the linear table the
+    /// relative difference is O(B), below 1e-9 here); below what γ = B/(2m)
+    /// can hold it is an error, never σ = 0.
+    #[test]
+    fn vanishing_damping_gives_the_narrow_band_limit_or_an_error() {
+        let s0 = 132_625.0 * tf_to_n(1.0).powi(2);
+        let x: Vec<f64> = (0..=10).map(|i| i as f64 * 0.01).collect();
+        let y: Vec<f64> = x.iter().map(|m| s0 * (1.0 - 7.0 * m)).collect();
+        let t = Table1d::new(x, y, Interpolation::Linear, Extrapolation::Zero, "S_X").unwrap();
+        for b in [1e-6, 1e-100, 1e-300] {
+            let inp = SurgeSpectralInput {
+                linear_damping_n_s_m: b,
+                drift_damping_n_s_m: 0.0,
+                ..input(0.0)
+            };
+            for spectrum in [DriftForceSpectrum::Constant(s0), DriftForceSpectrum::Table(&t)] {
+                let r = surge_spectral(&inp, &spectrum).unwrap();
+                eprintln!(
+                    "B = {b:e}: σ = {:e} m, narrow-band {:e} m",
+                    r.sigma_m, r.sigma_narrowband_m
+                );
+                assert!(r.sigma_m.is_finite() && r.variance_relative_uncertainty.is_finite());
+                assert!(
+                    (r.sigma_m / r.sigma_narrowband_m - 1.0).abs() < 1e-9,
+                    "{b}: {r:?}"
+                );
+                assert!(
+                    (r.variance_relative_uncertainty / r.variance_relative_uncertainty_narrowband - 1.0)
+                        .abs()
+                        < 1e-6,
+                    "{b}: {r:?}"
+                );
+            }
+        }
+        let inp = SurgeSpectralInput {
+            linear_damping_n_s_m: 5e-324,
+            drift_damping_n_s_m: 0.0,
+            ..input(0.0)
+        };
+        let e = surge_spectral(&inp, &DriftForceSpectrum::Constant(s0))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("the damping is too small"), "{e}");
+    }
+
+    /// An absurd spectrum value (1e308 N²·s) is an error naming the integral,
+    /// not an endless quadrature or a NaN σ.
+    #[test]
+    fn absurd_spectrum_is_an_error() {
+        let x: Vec<f64> = (0..=10).map(|i| i as f64 * 0.01).collect();
+        let y: Vec<f64> = x.iter().map(|_| 1e308).collect();
+        let t = Table1d::new(x, y, Interpolation::Linear, Extrapolation::Zero, "S_X").unwrap();
+        let e = surge_spectral(&input(48.75), &DriftForceSpectrum::Table(&t))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("surge_spectral") && e.contains("drift-force spectrum"),
+            "{e}"
+        );
     }
 }

@@ -435,7 +435,8 @@ mod tests {
             (1e-7f64).ln(),
             (1e5f64).ln(),
             1e-10,
-        );
+        )
+        .unwrap();
         println!("API variance {var} (ref 9.0)");
         assert!((var - 9.0).abs() < 0.01 * 9.0);
         let npd = GustDensity {
@@ -451,7 +452,8 @@ mod tests {
             (1e-7f64).ln(),
             (1e3f64).ln(),
             1e-10,
-        );
+        )
+        .unwrap();
         // σ/U for the Frøya model at 10 m is about 0.06 (I_u = 0.06 [1 + 0.043 U₀] (z/10)^-0.22).
         let iu = v.sqrt() / 30.9;
         println!(

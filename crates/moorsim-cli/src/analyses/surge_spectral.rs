@@ -44,10 +44,14 @@ fn computed_drift(case: &Case, lc: &LoadCase) -> Result<Option<ComputedDrift>> {
     let mu: Vec<f64> = (0..MU_POINTS)
         .map(|i| MU_MAX_RAD_S * i as f64 / (MU_POINTS - 1) as f64)
         .collect();
-    let s_x: Vec<f64> = mu
-        .iter()
-        .map(|m| drift_force_spectrum(drift.pairs.as_ref(), &spectrum, *m, &drift.breaks))
-        .collect();
+    let s_x = at(
+        case,
+        lc,
+        "drift",
+        mu.iter()
+            .map(|m| drift_force_spectrum(drift.pairs.as_ref(), &spectrum, *m, &drift.breaks))
+            .collect::<moorsim_core::Result<Vec<f64>>>(),
+    )?;
     let spectrum_table = at(
         case,
         lc,
@@ -62,11 +66,16 @@ fn computed_drift(case: &Case, lc: &LoadCase) -> Result<Option<ComputedDrift>> {
     )?;
     Ok(Some(ComputedDrift {
         spectrum_table,
-        mean_drift_force_n: mean_drift_force(&drift.diagonal, &spectrum),
-        mean_drift_damping_n_s_m: drift
-            .damping
-            .as_ref()
-            .map_or(0.0, |d| d.mean_damping_n_s_m(&spectrum)),
+        mean_drift_force_n: at(case, lc, "drift", mean_drift_force(&drift.diagonal, &spectrum))?,
+        mean_drift_damping_n_s_m: at(
+            case,
+            lc,
+            "drift",
+            drift
+                .damping
+                .as_ref()
+                .map_or(Ok(0.0), |d| d.mean_damping_n_s_m(&spectrum)),
+        )?,
         damping_source: drift.damping_source,
         current_along_waves_m_s: drift.current_along_waves_m_s,
     }))

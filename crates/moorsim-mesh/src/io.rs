@@ -9,11 +9,19 @@
 //! edges. A panel that repeats a vertex is turned into the triangle convention
 //! `[a, b, c, c]`; panels are never dropped, so panel numbers match the file.
 //! Errors name the file and the 1-based line (byte offset for binary STL).
+//!
+//! Readers never trust a count in a file: every size is checked arithmetic and
+//! is compared with the data actually present before anything is allocated.
+//! Files are read as bytes ([`read_mesh_file`] refuses anything but a regular
+//! file of bounded size), so binary STL reads from a path like the text formats.
+//! A symmetry flag (GDF ISX/ISY, Nemoh ISYM) on a mesh that already holds both
+//! halves is an error: the body would silently be doubled.
 
 use crate::mesh::{Mesh, Panel, Symmetry};
 use crate::weld::weld;
-use moorsim_core::{Error, Result};
+use moorsim_core::{DEFAULT_MAX_DATA_FILE_BYTES, Error, Result, read_regular_file};
 use std::collections::HashMap;
+use std::path::Path;
 
 /// A mesh file format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -43,6 +51,20 @@ impl MeshFormat {
             )),
         }
     }
+}
+
+/// Read a mesh file from `path` as bytes (any format, binary STL included),
+/// refusing a directory, a device, a FIFO or a file over
+/// [`DEFAULT_MAX_DATA_FILE_BYTES`]; the format from the extension when `format`
+/// is `None`.
+pub fn read_mesh_file(path: &Path, format: Option<MeshFormat>) -> Result<Mesh> {
+    let name = path.display().to_string();
+    let format = match format {
+        Some(f) => f,
+        None => MeshFormat::from_path(&name)?,
+    };
+    let data = read_regular_file(path, DEFAULT_MAX_DATA_FILE_BYTES)?;
+    read_mesh(&data, &name, Some(format))
 }
 
 /// Read a mesh from the bytes of a file. `source_name` names the file in errors
@@ -202,38 +224,116 @@ pub fn read_gdf(text: &str, source: &str) -> Result<GdfFile> {
         xz_plane: flag(sym[1], "ISY")?,
     };
     let (nline, np) = leading("NPAN", 1)?;
-    if !(np[0] >= 1.0 && np[0].fract() == 0.0) {
-        return Err(Error::table(
-            source,
-            Some(nline),
-            format!("NPAN must be a positive integer, got {}", np[0]),
-        ));
-    }
-    let npan = np[0] as usize;
+    let npan = (np[0] >= 1.0 && np[0].fract() == 0.0 && np[0] < 2f64.powi(64))
+        .then_some(np[0] as u64)
+        .ok_or_else(|| {
+            Error::table(
+                source,
+                Some(nline),
+                format!("NPAN must be a positive integer, got {}", np[0]),
+            )
+        })?;
     let rest: Vec<(usize, &str)> = lines.collect();
     let nums = numbers_from(&rest, source)?;
-    if nums.len() < 12 * npan {
+    let needed = 12 * u128::from(npan);
+    if (nums.len() as u128) < needed {
         let last = nums.last().map_or(nline, |n| n.1);
         return Err(Error::table(
             source,
             Some(last),
             format!(
-                "NPAN = {npan} needs {} vertex coordinates (12 per panel) but the file has {} (panel {} is incomplete)",
-                12 * npan,
+                "NPAN = {npan} needs {needed} vertex coordinates (12 per panel) but the file has {} (panel {} is incomplete)",
                 nums.len(),
                 nums.len() / 12 + 1
             ),
         ));
     }
-    let corners: Vec<[[f64; 3]; 4]> = (0..npan)
-        .map(|k| std::array::from_fn(|v| std::array::from_fn(|c| nums[12 * k + 3 * v + c].0)))
+    // `needed` ≤ nums.len(), so it fits in usize.
+    let needed = needed as usize;
+    if let Some(&(_, line)) = nums.get(needed) {
+        return Err(Error::table(
+            source,
+            Some(line),
+            format!(
+                "NPAN = {npan} panels end before this line, but {} more numbers follow: correct NPAN or remove them",
+                nums.len() - needed
+            ),
+        ));
+    }
+    let corners: Vec<[[f64; 3]; 4]> = nums
+        .chunks_exact(12)
+        .map(|p| std::array::from_fn(|v| std::array::from_fn(|c| p[3 * v + c].0)))
         .collect();
+    let mesh = mesh_from_soup(&corners, symmetry, None);
+    for (flag, on, axis) in [("ISX", symmetry.yz_plane, 0), ("ISY", symmetry.xz_plane, 1)] {
+        if on {
+            require_one_half(&mesh, axis, source, sline, flag)?;
+        }
+    }
     Ok(GdfFile {
         header,
         ulen_m: ug[0],
         g_m_s2: ug[1],
-        mesh: mesh_from_soup(&corners, symmetry, None),
+        mesh,
     })
+}
+
+/// Error when a plane of symmetry is flagged but some panel's mirror image in
+/// it (`axis` 0: x = 0, 1: y = 0) is another panel of the file: the file holds
+/// both halves, and the flag would double the body. Panels match by centroid
+/// (within the vertex-merging tolerance, 1e-6 × the mesh size) and area.
+fn require_one_half(mesh: &Mesh, axis: usize, source: &str, flag_line: usize, flag: &str) -> Result<()> {
+    let Some((k, j)) = mirrored_pair(mesh, axis) else {
+        return Ok(());
+    };
+    let plane = ["x", "y"][axis];
+    Err(Error::table(
+        source,
+        Some(flag_line),
+        format!(
+            "{flag} = 1 says only one half of the body about {plane} = 0 is given, but panel {} is the mirror \
+             image of panel {}: the file holds both halves, and the body would be doubled; set {flag} = 0, or \
+             keep only the panels on one side of {plane} = 0",
+            j + 1,
+            k + 1
+        ),
+    ))
+}
+
+/// The first pair (k, j ≠ k) of panels where panel k mirrored in the plane
+/// `axis` = 0 coincides with panel j (centroid and area).
+fn mirrored_pair(mesh: &Mesh, axis: usize) -> Option<(usize, usize)> {
+    let geometry = mesh.panel_geometry();
+    let tol = default_tol(&mesh.vertices);
+    if !(tol > 0.0) {
+        return None;
+    }
+    let cell = |c: [f64; 3]| c.map(|v| (v / tol).floor() as i64);
+    let mut grid: HashMap<[i64; 3], Vec<usize>> = HashMap::with_capacity(geometry.len());
+    for (j, g) in geometry.iter().enumerate() {
+        grid.entry(cell(g.centroid_m)).or_default().push(j);
+    }
+    for (k, g) in geometry.iter().enumerate() {
+        let mut c = g.centroid_m;
+        c[axis] = -c[axis];
+        let base = cell(c);
+        for d in 0..27i64 {
+            let key = [
+                base[0].saturating_add(d % 3 - 1),
+                base[1].saturating_add(d / 3 % 3 - 1),
+                base[2].saturating_add(d / 9 - 1),
+            ];
+            for &j in grid.get(&key).into_iter().flatten() {
+                let h = &geometry[j];
+                let close = (0..3).all(|i| (h.centroid_m[i] - c[i]).abs() <= tol);
+                let same_area = (h.area_m2 - g.area_m2).abs() <= 1e-6 * h.area_m2.max(g.area_m2);
+                if j != k && close && same_area {
+                    return Some((k, j));
+                }
+            }
+        }
+    }
+    None
 }
 
 /// Write a WAMIT low-order `.gdf` (ULEN = 1): the stored panels with the
@@ -261,25 +361,17 @@ pub fn write_gdf(mesh: &Mesh, header: &str, g_m_s2: f64) -> String {
 }
 
 /// Read an STL file (ASCII or binary, detected from the content: binary when
-/// the size is exactly 84 + 50·n for the triangle count n in the header,
-/// ASCII when it starts with `solid`). Vertices closer than `merge_tol_m`
-/// (default 1e-6 × the mesh size) are merged. STL has no symmetry and no units:
+/// the size is exactly 84 + 50·n for the triangle count n in the header and
+/// the bytes are not plain ASCII text, ASCII when it starts with `solid` and is
+/// UTF-8 text, binary otherwise). Vertices closer than `merge_tol_m` (default
+/// 1e-6 × the mesh size) are merged. STL has no symmetry and no units:
 /// coordinates are taken as metres.
 pub fn read_stl(data: &[u8], source: &str, merge_tol_m: Option<f64>) -> Result<Mesh> {
-    let binary_len = |d: &[u8]| {
-        d.len() >= 84 && 84 + 50 * u32::from_le_bytes([d[80], d[81], d[82], d[83]]) as usize == d.len()
-    };
-    let corners = if binary_len(data) || !data.trim_ascii_start().starts_with(b"solid") {
-        read_stl_binary(data, source)?
+    let corners = if is_ascii_stl(data) {
+        // is_ascii_stl checked that the data are UTF-8.
+        read_stl_ascii(std::str::from_utf8(data).unwrap_or_default(), source)?
     } else {
-        let text = std::str::from_utf8(data).map_err(|e| {
-            Error::table(
-                source,
-                None,
-                format!("ASCII STL with invalid UTF-8 at byte {}", e.valid_up_to()),
-            )
-        })?;
-        read_stl_ascii(text, source)?
+        read_stl_binary(data, source)?
     };
     if corners.is_empty() {
         return Err(Error::table(source, None, "STL file has no triangles"));
@@ -287,31 +379,61 @@ pub fn read_stl(data: &[u8], source: &str, merge_tol_m: Option<f64>) -> Result<M
     Ok(mesh_from_soup(&corners, Symmetry::NONE, merge_tol_m))
 }
 
+/// Binary STL size for the triangle count in bytes 80–83, if there are 84 bytes.
+fn stl_binary_size(data: &[u8]) -> Option<(u64, u64)> {
+    let n = u32::from_le_bytes(data.get(80..84)?.try_into().ok()?);
+    Some((u64::from(n), 84 + 50 * u64::from(n)))
+}
+
+/// ASCII STL: starts with `solid`, is UTF-8, and is not a binary STL whose
+/// header happens to start with `solid` (binary size matching, non-text bytes).
+fn is_ascii_stl(data: &[u8]) -> bool {
+    let binary_size = stl_binary_size(data).is_some_and(|(_, size)| size == data.len() as u64);
+    let plain_text = || {
+        data.iter()
+            .all(|b| b.is_ascii_graphic() || b.is_ascii_whitespace())
+    };
+    data.trim_ascii_start().starts_with(b"solid")
+        && std::str::from_utf8(data).is_ok()
+        && (!binary_size || plain_text())
+}
+
 fn read_stl_binary(data: &[u8], source: &str) -> Result<Vec<[[f64; 3]; 4]>> {
-    if data.len() < 84 {
+    let Some((n, need)) = stl_binary_size(data) else {
         return Err(Error::invalid(
             source,
             format!(
-                "binary STL: {} bytes is shorter than the 84-byte header",
+                "binary STL: {} bytes is shorter than the 84-byte header (an ASCII STL starts with `solid` and is text)",
                 data.len()
             ),
         ));
-    }
-    let n = u32::from_le_bytes([data[80], data[81], data[82], data[83]]) as usize;
-    let need = 84 + 50 * n;
-    if data.len() < need {
+    };
+    let len = data.len() as u64;
+    if len != need {
+        let reason = if len < need {
+            format!(
+                "the data end at byte offset {len} (in triangle {})",
+                (len - 84) / 50 + 1
+            )
+        } else {
+            format!(
+                "{} bytes follow the last triangle, from byte offset {need}",
+                len - need
+            )
+        };
         return Err(Error::invalid(
             source,
             format!(
-                "binary STL: the header announces {n} triangles ({need} bytes) but the data ends at byte offset {} (in triangle {})",
-                data.len(),
-                (data.len() - 84) / 50 + 1
+                "binary STL: the header announces {n} triangles ({need} bytes), but {reason} \
+                 (an ASCII STL starts with `solid` and is UTF-8 text)"
             ),
         ));
     }
+    // len == need: n triangles of 50 bytes follow the header.
     let f = |off: usize| f32::from_le_bytes([data[off], data[off + 1], data[off + 2], data[off + 3]]) as f64;
-    let mut out = Vec::with_capacity(n);
-    for k in 0..n {
+    let count = (data.len() - 84) / 50;
+    let mut out = Vec::with_capacity(count);
+    for k in 0..count {
         let base = 84 + 50 * k + 12;
         let mut tri = [[0.0; 3]; 4];
         for (v, t) in tri.iter_mut().take(3).enumerate() {
@@ -335,57 +457,107 @@ fn read_stl_binary(data: &[u8], source: &str) -> Result<Vec<[[f64; 3]; 4]>> {
     Ok(out)
 }
 
+/// The state of the ASCII STL reader: the lines of the open `facet` and `outer loop`.
+#[derive(Default)]
+struct StlAsciiState {
+    facet: Option<usize>,
+    outer: Option<usize>,
+    points: Vec<[f64; 3]>,
+    facet_triangles: usize,
+}
+
 fn read_stl_ascii(text: &str, source: &str) -> Result<Vec<[[f64; 3]; 4]>> {
     let mut out = Vec::new();
-    let mut loop_pts: Vec<[f64; 3]> = Vec::new();
-    let mut loop_line = 0;
+    let mut st = StlAsciiState::default();
     for (i, l) in text.lines().enumerate() {
         let line = i + 1;
-        let mut toks = l.split_whitespace();
-        match toks.next() {
-            Some("vertex") => {
-                let v: Vec<f64> = toks
-                    .map(parse_f64)
-                    .collect::<Option<Vec<f64>>>()
-                    .unwrap_or_default();
-                if v.len() != 3 {
-                    return Err(Error::table(
-                        source,
-                        Some(line),
-                        format!("expected `vertex x y z`, got `{}`", l.trim()),
-                    ));
-                }
-                loop_pts.push([v[0], v[1], v[2]]);
-            }
-            Some("outer") => {
-                loop_pts.clear();
-                loop_line = line;
-            }
-            Some("endloop") => {
-                if loop_pts.len() != 3 {
-                    return Err(Error::table(
-                        source,
-                        Some(loop_line),
-                        format!(
-                            "facet has {} vertices; STL facets are triangles (3)",
-                            loop_pts.len()
-                        ),
-                    ));
-                }
-                out.push([loop_pts[0], loop_pts[1], loop_pts[2], loop_pts[2]]);
-                loop_pts.clear();
-            }
-            Some("solid" | "facet" | "endfacet" | "endsolid") | None => {}
-            Some(other) => {
-                return Err(Error::table(
-                    source,
-                    Some(line),
-                    format!("unexpected `{other}` in ASCII STL"),
-                ));
-            }
-        }
+        stl_ascii_line(l, line, &mut st, &mut out).map_err(|r| Error::table(source, Some(line), r))?;
+    }
+    if let Some(open) = st.facet {
+        return Err(Error::table(
+            source,
+            Some(open),
+            "this facet is not closed: the file ends before its `endfacet`",
+        ));
     }
     Ok(out)
+}
+
+/// One line of an ASCII STL: `solid`, `facet normal nx ny nz`, `outer loop`,
+/// `vertex x y z` (three), `endloop`, `endfacet`, `endsolid`.
+fn stl_ascii_line(
+    l: &str,
+    line: usize,
+    st: &mut StlAsciiState,
+    out: &mut Vec<[[f64; 3]; 4]>,
+) -> std::result::Result<(), String> {
+    let toks: Vec<&str> = l.split_whitespace().collect();
+    let Some(&keyword) = toks.first() else {
+        return Ok(());
+    };
+    let expected = |what: &str| format!("expected `{what}`, got `{}`", l.trim());
+    match (keyword, st.facet, st.outer) {
+        ("solid" | "endsolid", None, _) => {}
+        ("facet", None, _) => {
+            let normal_ok =
+                toks.len() == 5 && toks[1] == "normal" && toks[2..].iter().all(|t| t.parse::<f64>().is_ok());
+            if !normal_ok {
+                return Err(expected("facet normal nx ny nz"));
+            }
+            st.facet = Some(line);
+            st.facet_triangles = 0;
+        }
+        ("outer", Some(_), None) => {
+            if toks != ["outer", "loop"] {
+                return Err(expected("outer loop"));
+            }
+            st.outer = Some(line);
+            st.points.clear();
+        }
+        ("vertex", _, Some(_)) => {
+            let v: Vec<f64> = toks[1..]
+                .iter()
+                .map(|t| parse_f64(t))
+                .collect::<Option<Vec<f64>>>()
+                .unwrap_or_default();
+            if v.len() != 3 {
+                return Err(expected("vertex x y z"));
+            }
+            if st.points.len() == 3 {
+                return Err(
+                    "a fourth vertex in this loop: STL facets are triangles (3 vertices)".to_string(),
+                );
+            }
+            st.points.push([v[0], v[1], v[2]]);
+        }
+        ("endloop", _, Some(open)) => {
+            if st.points.len() != 3 {
+                return Err(format!(
+                    "the loop opened on line {open} has {} vertices; STL facets are triangles (3)",
+                    st.points.len()
+                ));
+            }
+            out.push([st.points[0], st.points[1], st.points[2], st.points[2]]);
+            st.outer = None;
+            st.facet_triangles += 1;
+        }
+        ("endfacet", Some(open), None) => {
+            if st.facet_triangles != 1 {
+                return Err(format!(
+                    "the facet opened on line {open} has {} `outer loop`s; it needs one",
+                    st.facet_triangles
+                ));
+            }
+            st.facet = None;
+        }
+        ("solid" | "endsolid" | "facet" | "outer" | "vertex" | "endloop" | "endfacet", _, _) => {
+            return Err(format!(
+                "`{keyword}` out of place (the order is solid, facet normal, outer loop, 3 × vertex, endloop, endfacet, endsolid)"
+            ));
+        }
+        (other, _, _) => return Err(format!("unexpected `{other}` in ASCII STL")),
+    }
+    Ok(())
 }
 
 /// Triangles of the full mesh (a quadrilateral split into 1-2-3 and 1-3-4).
@@ -465,7 +637,11 @@ pub fn read_nemoh(text: &str, source: &str) -> Result<Mesh> {
         .next()
         .ok_or_else(|| Error::table(source, None, "empty Nemoh mesh file"))?;
     let hv: Vec<&str> = h.split_whitespace().collect();
-    let isym = hv.get(1).and_then(|t| t.parse::<i64>().ok()).ok_or_else(|| {
+    let isym = match hv.as_slice() {
+        ["2", flag] => flag.parse::<i64>().ok(),
+        _ => None,
+    }
+    .ok_or_else(|| {
         Error::table(
             source,
             Some(hline),
@@ -498,7 +674,7 @@ pub fn read_nemoh(text: &str, source: &str) -> Result<Mesh> {
                 ended = true;
                 break;
             }
-            (Some(id), Some(v)) if t.len() >= 4 => {
+            (Some(id), Some(v)) if t.len() == 4 => {
                 if ids.insert(id, vertices.len()).is_some() {
                     return Err(Error::table(
                         source,
@@ -574,6 +750,9 @@ pub fn read_nemoh(text: &str, source: &str) -> Result<Mesh> {
     mesh.merge_vertices(tol);
     for p in &mut mesh.panels {
         *p = triangle_convention(p.vertices);
+    }
+    if symmetry.xz_plane {
+        require_one_half(&mesh, 1, source, hline, "ISYM")?;
     }
     Ok(mesh)
 }
@@ -718,5 +897,120 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert_eq!(e, "bad.dat:5: panel refers to node 3, which is not defined");
+    }
+
+    /// Counts from the file are checked: NPAN = 2^62 (12·NPAN wrapped and
+    /// panicked), NPAN = 1e300 and a surplus of numbers are errors with the line.
+    #[test]
+    fn gdf_counts_are_checked() {
+        let panel = "0 0 -1 1 0 -1 1 1 -1 0 1 -1\n";
+        for (npan, line, what) in [
+            (
+                "4611686018427387904",
+                5,
+                "NPAN = 4611686018427387904 needs 55340232221128654848",
+            ),
+            ("1e300", 4, "NPAN must be a positive integer"),
+            ("0.5", 4, "NPAN must be a positive integer"),
+        ] {
+            let text = format!("hdr\n1 9.81\n0 0\n{npan}\n{panel}");
+            let e = read_gdf(&text, "big.gdf").unwrap_err().to_string();
+            assert!(e.starts_with(&format!("big.gdf:{line}: {what}")), "{e}");
+        }
+        let text = format!("hdr\n1 9.81\n0 0\n1\n{panel}{panel}");
+        let e = read_gdf(&text, "more.gdf").unwrap_err().to_string();
+        assert!(
+            e.starts_with("more.gdf:6: NPAN = 1 panels end before this line, but 12 more numbers follow"),
+            "{e}"
+        );
+    }
+
+    /// A symmetry flag on a file that already holds both halves is an error
+    /// naming the flag's line (the body used to be doubled silently); the half
+    /// mesh with the same flag reads.
+    #[test]
+    fn symmetry_flag_on_a_full_mesh_is_an_error() {
+        let half = hemisphere(5.0, 24, 6, true).unwrap();
+        let full = half.full();
+        let gdf = write_gdf(&full, "full hemisphere", 9.81).replacen("0 0   ISX ISY", "0 1   ISX ISY", 1);
+        let e = read_gdf(&gdf, "full.gdf").unwrap_err().to_string();
+        assert!(
+            e.starts_with(
+                "full.gdf:3: ISY = 1 says only one half of the body about y = 0 is given, but panel"
+            ),
+            "{e}"
+        );
+        let gdf = write_gdf(&full, "full hemisphere", 9.81).replacen("0 0   ISX ISY", "1 0   ISX ISY", 1);
+        let e = read_gdf(&gdf, "full.gdf").unwrap_err().to_string();
+        assert!(
+            e.starts_with("full.gdf:3: ISX = 1 says only one half of the body about x = 0"),
+            "{e}"
+        );
+        assert!(read_gdf(&write_gdf(&half, "half", 9.81), "half.gdf").is_ok());
+        let dat = write_nemoh(&full).replacen("2 0\n", "2 1\n", 1);
+        let e = read_nemoh(&dat, "full.dat").unwrap_err().to_string();
+        assert!(e.starts_with("full.dat:1: ISYM = 1 says only one half"), "{e}");
+        assert!(read_nemoh(&write_nemoh(&half), "half.dat").is_ok());
+    }
+
+    /// Binary STL is told from ASCII by its size and content, not by a header
+    /// that starts with `solid`, and is read from a path as bytes.
+    #[test]
+    fn binary_stl_with_a_solid_header_reads_from_a_path() {
+        let m = wigley(40.0, 4.0, 2.5, 8, 3, true).unwrap();
+        let mut bin = write_stl_binary(&m);
+        bin[..12].copy_from_slice(b"solid wigley");
+        let dir = std::env::temp_dir().join(format!("moorsim-mesh-io-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("wigley.stl");
+        std::fs::write(&path, &bin).unwrap();
+        let b = read_mesh_file(&path, None).unwrap();
+        assert_eq!(
+            b.n_panels(),
+            read_mesh(&write_stl_ascii(&m, "w").into_bytes(), "w.stl", None)
+                .unwrap()
+                .n_panels()
+        );
+        bin.extend_from_slice(b"junk");
+        let e = read_mesh(&bin, "w.stl", None).unwrap_err().to_string();
+        assert!(e.contains("4 bytes follow the last triangle"), "{e}");
+        let e = read_mesh_file(&dir, Some(MeshFormat::Stl))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("is a directory, not a regular file"), "{e}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// Every malformed ASCII STL line is an error naming it.
+    #[test]
+    fn ascii_stl_structure_errors_name_the_line() {
+        let good = "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+        assert_eq!(read_mesh(good.as_bytes(), "t.stl", None).unwrap().n_panels(), 1);
+        for (bad, expect) in [
+            (
+                good.replace("facet normal 0 0 1", "facet normax 0 0 1"),
+                "t.stl:2: expected `facet normal nx ny nz`",
+            ),
+            (good.replace("outer loop\n", ""), "t.stl:3: `vertex` out of place"),
+            (
+                good.replace("endloop\nendfacet\n", "endloop\n"),
+                "t.stl:8: `endsolid` out of place",
+            ),
+            (
+                good.replace("endfacet\nendsolid t\n", ""),
+                "t.stl:2: this facet is not closed",
+            ),
+            (
+                good.replace("vertex 0 1 0\n", "vertex 0 1 0\nvertex 1 1 0\n"),
+                "t.stl:7: a fourth vertex",
+            ),
+            (
+                good.replace("vertex 1 0 0\n", ""),
+                "t.stl:6: the loop opened on line 3 has 2 vertices",
+            ),
+        ] {
+            let e = read_mesh(bad.as_bytes(), "t.stl", None).unwrap_err().to_string();
+            assert!(e.starts_with(expect), "{bad:?}: {e}");
+        }
     }
 }

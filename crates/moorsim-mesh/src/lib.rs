@@ -20,5 +20,5 @@ mod weld;
 pub use checks::{CheckOptions, MeshReport};
 pub use generators::{MeshGenerator, OffsetStation, OffsetTable};
 pub use hydrostatics::{Hydrostatics, MassProperties};
-pub use io::{GdfFile, MeshFormat, read_mesh};
+pub use io::{GdfFile, MeshFormat, read_mesh, read_mesh_file};
 pub use mesh::{Mesh, Panel, PanelGeometry, Symmetry, quad_geometry};

@@ -305,7 +305,7 @@ fn require_one_half(mesh: &Mesh, axis: usize, source: &str, flag_line: usize, fl
 fn mirrored_pair(mesh: &Mesh, axis: usize) -> Option<(usize, usize)> {
     let geometry = mesh.panel_geometry();
     let tol = default_tol(&mesh.vertices);
-    if !(tol > 0.0) {
+    if tol <= 0.0 {
         return None;
     }
     let cell = |c: [f64; 3]| c.map(|v| (v / tol).floor() as i64);

@@ -266,8 +266,8 @@ const RESONANCE_REL_TOL: f64 = 1e-10;
 /// ω_d = √(μ₁² − γ²) (exact: the poles of H are ±ω_d + iγ) isolates the peak.
 /// With F = (S_X R)^p, on the window |μ − ω_d| ≤ w = ω_d/2
 /// ∫ F L^p dμ = F(ω_d) ∫₋w^w L^p dt + ∫₀^w [F(ω_d+t) + F(ω_d−t) − 2F(ω_d)] L^p dt,
-/// the first term in closed form (∫L dt = (2/γ) atan(w/γ); ∫L² dt = (w/(w²+γ²)
-/// + atan(w/γ)/γ)/γ²) and the second smooth and bounded (it is O(F″ t²) L^p),
+/// the first term in closed form (∫L dt = (2/γ) atan(w/γ); ∫L² dt =
+/// (w/(w²+γ²) + atan(w/γ)/γ)/γ²) and the second smooth and bounded (it is O(F″ t²) L^p),
 /// integrated numerically on pieces split at t = w 2⁻ᵏ down to γ; outside the
 /// window the integrand is smooth and integrated directly. As γ → 0 the first
 /// term tends to π S_X(μ₁)/(2bc) for p = 1 (the narrow-band formula, Wichers
@@ -281,7 +281,7 @@ fn resonance_integral(
 ) -> Result<SplitIntegral> {
     let (mu1, gamma) = (osc.natural(), osc.half_width());
     let g = |mu: f64| (spectrum.density_n2_s(mu) * osc.h2(mu)).powi(power);
-    if !(gamma < 0.5 * mu1) {
+    if gamma >= 0.5 * mu1 {
         let scales = [osc.c / osc.b, mu1, 2.0 * gamma];
         let direct = integrate_outside(&g, &split_at(intervals, &scales), None, mu1)?;
         return Ok(SplitIntegral {
@@ -637,11 +637,11 @@ mod tests {
     #[test]
     fn low_damping_matches_the_mpmath_reference() {
         const REFERENCE: [(bool, f64, f64, f64); 8] = [
-            (true, 717_356.4475, 13.312_578_437_7, 0.282_486_911_110_363),
+            (true, 717_356.447_5, 13.312_578_437_7, 0.282_486_911_110_363),
             (true, 1000.0, 355.301_504_850_195, 7.548_497_620_966_02),
             (true, 1.0, 11_235.561_966_039_1, 238.706_920_365_249),
             (true, 0.01, 112_355.619_084_108, 2_387.069_228_139_45),
-            (false, 717_356.4475, 14.470_915_833_188_9, 0.283_949_246_440_332),
+            (false, 717_356.447_5, 14.470_915_833_188_9, 0.283_949_246_440_332),
             (false, 1000.0, 387.581_929_619_725, 7.548_575_804_568_31),
             (false, 1.0, 12_256.416_775_214_1, 238.706_922_838_683),
             (false, 0.01, 122_564.167_752_141, 2_387.069_228_386_79),

@@ -207,6 +207,9 @@ pub struct Tally {
 /// that does not say where.
 pub type Judge = dyn Fn(&str, &str) -> Result<bool, ()>;
 
+/// A parser under test: (bytes, file name) → Ok, or the refusal's message.
+pub type Parse = dyn Fn(&[u8], &str) -> Result<(), String>;
+
 /// The number of inputs per parser (`MOORSIM_FUZZ_INPUTS`, default `default`).
 pub fn input_count(default: usize) -> usize {
     std::env::var("MOORSIM_FUZZ_INPUTS")
@@ -235,7 +238,7 @@ pub fn campaign(
     corpus: &[(String, Vec<u8>)],
     inputs: usize,
     time_limit: Duration,
-    parse: &dyn Fn(&[u8], &str) -> Result<(), String>,
+    parse: &Parse,
     judge: &Judge,
 ) -> Tally {
     assert!(!corpus.is_empty(), "{name}: empty corpus");

@@ -409,14 +409,15 @@ pub fn spectrum_coverage(
     };
     let (a, b) = spectrum.band_rad_s();
     let f = |w: f64| spectrum.density(w);
-    let m0 = integrate_split(&f, a, b, &[lo, hi]);
+    let what = "the wave spectrum's energy (spectrum coverage)";
+    let m0 = integrate_split(&f, a, b, &[lo, hi], what)?;
     if !(m0 > 0.0) {
         return Err(Error::invalid("spectrum coverage", "the spectrum has no energy"));
     }
     let c = SpectrumCoverage {
         m0_m2: m0,
-        below_fraction: integrate_split(&f, a, lo.min(b), &[]) / m0,
-        above_fraction: integrate_split(&f, hi.max(a), b, &[]) / m0,
+        below_fraction: integrate_split(&f, a, lo.min(b), &[], what)? / m0,
+        above_fraction: integrate_split(&f, hi.max(a), b, &[], what)? / m0,
     };
     if c.outside_fraction() > max_outside_fraction {
         return Err(Error::invalid(

@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 
 use crate::examples;
 
@@ -50,34 +50,7 @@ pub fn utf8<'a>(bytes: &'a [u8], name: &str) -> Result<&'a str> {
 /// Read a data file: only a regular file, at most `max_bytes` long (a path
 /// to /dev/zero, a FIFO or a folder is refused, never read without end).
 pub fn read_regular_file(path: &Path, max_bytes: u64) -> Result<Vec<u8>> {
-    use std::io::Read;
-    let meta = std::fs::metadata(path).with_context(|| format!("cannot read {}", path.display()))?;
-    if !meta.is_file() {
-        let kind = if meta.is_dir() {
-            "a folder"
-        } else {
-            "not a regular file (a device, FIFO or socket)"
-        };
-        bail!("cannot read {}: it is {kind}", path.display());
-    }
-    if meta.len() > max_bytes {
-        bail!(
-            "cannot read {}: it is {} bytes, more than the {max_bytes} bytes moorsim reads from one file",
-            path.display(),
-            meta.len()
-        );
-    }
-    let mut bytes = Vec::new();
-    std::fs::File::open(path)
-        .and_then(|f| f.take(max_bytes + 1).read_to_end(&mut bytes))
-        .with_context(|| format!("cannot read {}", path.display()))?;
-    if bytes.len() as u64 > max_bytes {
-        bail!(
-            "cannot read {}: it grew past {max_bytes} bytes while being read",
-            path.display()
-        );
-    }
-    Ok(bytes)
+    Ok(moorsim_core::read_regular_file(path, max_bytes)?)
 }
 
 impl FileSource {

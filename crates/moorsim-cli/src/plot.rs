@@ -133,7 +133,7 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, plot: &LinePlot) -> Re
 where
     DB::ErrorType: 'static,
 {
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("plot `{}`: {e:?}", plot.title);
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("cannot draw the plot `{}`: {e}", plot.title);
     root.fill(&WHITE).map_err(err)?;
     let (x0, x1) = range(plot.series.iter().flat_map(|s| s.x.iter().copied()));
     let (y0, y1) = range(plot.series.iter().flat_map(|s| s.y.iter().copied()));
@@ -211,7 +211,7 @@ fn draw_heat_map<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, map: &HeatMap
 where
     DB::ErrorType: 'static,
 {
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("plot `{}`: {e:?}", map.title);
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("cannot draw the plot `{}`: {e}", map.title);
     root.fill(&WHITE).map_err(err)?;
     let (dx, dy) = (half_cell(map.xs), half_cell(map.ys));
     let lo_hi = |v: &[f64], d: f64| {

@@ -131,7 +131,7 @@ pub fn show_bytes(bytes: f64) -> String {
 
 /// The largest count any one key may give: more than a machine works
 /// through in a day.
-pub const MAX_COUNT: f64 = 1e6;
+pub const MAX_COUNT: f64 = 1e5;
 /// The most output samples or time steps of one simulation.
 pub const MAX_STEPS: f64 = 1e8;
 

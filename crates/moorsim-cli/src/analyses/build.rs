@@ -138,6 +138,19 @@ pub fn in_range(
     }
 }
 
+/// `environment.current.speed_m_s`: 0 to 10 m/s.
+pub fn current_speed_m_s(case: &Case, lc: &LoadCase, speed_m_s: f64) -> Result<f64> {
+    in_range(
+        case,
+        lc,
+        "environment.current.speed_m_s",
+        speed_m_s,
+        0.0,
+        10.0,
+        "m/s: a current speed",
+    )
+}
+
 /// A non-negative number, or a located error.
 pub fn non_negative(case: &Case, lc: &LoadCase, key: &str, value: f64) -> Result<f64> {
     if value.is_finite() && value >= 0.0 {
@@ -531,15 +544,7 @@ pub fn surge_drift(case: &Case, lc: &LoadCase, water: &Water, waves: &WavesSpec)
     let current = match &lc.spec.environment.current {
         None => 0.0,
         Some(c) => {
-            let speed = in_range(
-                case,
-                lc,
-                "environment.current.speed_m_s",
-                c.speed_m_s,
-                0.0,
-                10.0,
-                "m/s: a current speed",
-            )?;
+            let speed = current_speed_m_s(case, lc, c.speed_m_s)?;
             let relative = (c.direction_deg - waves.direction_deg).to_radians();
             if relative.sin().abs() > 1e-9 {
                 bail!(case.key_error(

@@ -275,7 +275,7 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
     }
     if let Some(c) = &lc.spec.environment.current {
         model.current = Current {
-            speed_m_s: build::non_negative(case, lc, "environment.current.speed_m_s", c.speed_m_s)?,
+            speed_m_s: build::current_speed_m_s(case, lc, c.speed_m_s)?,
             direction_deg: c.direction_deg,
         };
     }

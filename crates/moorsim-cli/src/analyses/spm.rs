@@ -261,17 +261,7 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
         .environment
         .current
         .as_ref()
-        .map(|c| {
-            build::in_range(
-                case,
-                lc,
-                "environment.current.speed_m_s",
-                c.speed_m_s,
-                0.0,
-                10.0,
-                "m/s: a current speed",
-            )
-        })
+        .map(|c| build::current_speed_m_s(case, lc, c.speed_m_s))
         .transpose()?;
     let current = match &lc.spec.environment.current {
         Some(c) if current_speed > Some(0.0) => {

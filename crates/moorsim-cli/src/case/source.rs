@@ -123,7 +123,7 @@ mod tests {
         let e = read_regular_file(Path::new("."), 1 << 20)
             .unwrap_err()
             .to_string();
-        assert!(e.contains("a folder"), "{e}");
+        assert!(e.contains("not a regular file"), "{e}");
     }
 
     #[test]

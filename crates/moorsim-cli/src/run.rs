@@ -199,7 +199,14 @@ fn first_non_finite(value: &Value, path: &str) -> Option<String> {
                 .find_map(|(i, v)| walk(v, &format!("{path}[{i}]"), nulls)),
             Value::Object(map) => map
                 .iter()
-                .filter(|(k, v)| !(v.is_null() && ABSENT_MAY_BE_NULL.contains(&k.as_str())))
+                .filter(|(k, v)| {
+                    // `hawser_*` results are null when the mooring has no
+                    // hawser, `*_period_s` when the record has no oscillation.
+                    let absent = ABSENT_MAY_BE_NULL.contains(&k.as_str())
+                        || k.starts_with("hawser_")
+                        || k.ends_with("_period_s");
+                    !(v.is_null() && absent)
+                })
                 .find_map(|(k, v)| {
                     let inner = if ENTRIES_MAY_BE_NULL.contains(&k.as_str()) {
                         Nulls::Entries

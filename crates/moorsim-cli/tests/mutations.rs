@@ -79,7 +79,7 @@ fn reduce(root: &mut toml::Table) {
     for (name, table) in analysis.iter_mut() {
         let toml::Value::Table(t) = table else { continue };
         match name.as_str() {
-            "simulate" | "surge_time" | "decay" => {
+            "surge_time" => {
                 cap_float(t, "duration_s", 1800.0);
                 cap_float(t, "transient_s", 300.0);
             }
@@ -297,6 +297,13 @@ fn mutated_examples_never_panic_hang_or_leave_files() {
         let mut root: toml::Table = std::fs::read_to_string(path).unwrap().parse().unwrap();
         reduce(&mut root);
         let stem = path.file_stem().unwrap().to_string_lossy().into_owned();
+        // The reduced example itself must run: otherwise its variants would
+        // be refused for the reduction, not for the mutation.
+        variants.push((
+            format!("mutant-{stem}-base"),
+            "unchanged".to_string(),
+            toml::to_string(&root).unwrap(),
+        ));
         let mut rng = Rng(0x5EED_0000 + e as u64);
         for i in 0..per_example {
             let mut v = toml::Value::Table(root.clone());
@@ -323,7 +330,11 @@ fn mutated_examples_never_panic_hang_or_leave_files() {
                         break;
                     }
                     let (name, what, text) = &variants[i];
-                    let outcome = run_variant(bin, &dir, name, text, limit);
+                    let mut outcome = run_variant(bin, &dir, name, text, limit);
+                    if what == "unchanged" && !matches!(outcome, Outcome::Accepted) {
+                        outcome =
+                            Outcome::Failed(format!("the reduced example itself does not run: {outcome:?}"));
+                    }
                     results
                         .lock()
                         .unwrap()

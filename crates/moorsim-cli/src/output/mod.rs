@@ -17,6 +17,12 @@ pub fn write_columns(path: &Path, header: &[&str], columns: &[&[f64]]) -> Result
     writer.write_record(header)?;
     let rows = columns.iter().map(|c| c.len()).min().unwrap_or(0);
     for (c, column) in columns.iter().enumerate() {
+        // A column of NaN only is a quantity that does not exist in this
+        // case (the hawser columns of a case moored by springs alone).
+        let absent = rows > 0 && column[..rows].iter().all(|v| v.is_nan());
+        if absent {
+            continue;
+        }
         if let Some(i) = column[..rows].iter().position(|v| !v.is_finite()) {
             anyhow::bail!(
                 "{}: column `{}`, row {}: the result is not a finite number ({}): an input is out of the \

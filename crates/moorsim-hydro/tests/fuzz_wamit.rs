@@ -112,3 +112,58 @@ fn wamit_1_round_trips_random_databases() {
         }
     }
 }
+
+/// The whole WAMIT set of another program (Capytaine 3.0's box, the six
+/// files it writes), one file at a time mutated and read with the others by
+/// `read_wamit_texts`: never a panic, and every refusal names the file (and,
+/// for a malformed line, the line).
+#[test]
+fn wamit_set_reader_survives_mutation_of_each_file() {
+    use moorsim_hydro::wamit::{WamitFile, WamitOptions, WamitText, read_wamit_texts};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/capytaine");
+    let kinds: Vec<(WamitFile, String, String)> = WamitFile::ALL
+        .iter()
+        .filter_map(|&kind| {
+            let name = format!("box.{}", kind.extension());
+            let text = std::fs::read_to_string(dir.join(&name)).ok()?;
+            Some((kind, name, text))
+        })
+        .collect();
+    assert_eq!(kinds.len(), 6, "the six Capytaine files");
+    let corpus: Vec<(String, Vec<u8>)> = kinds
+        .iter()
+        .map(|(_, n, t)| (n.clone(), t.clone().into_bytes()))
+        .collect();
+    let parse = move |data: &[u8], file: &str| {
+        let mutated = String::from_utf8_lossy(data).into_owned();
+        let texts: Vec<WamitText> = kinds
+            .iter()
+            .map(|(kind, name, text)| WamitText {
+                kind: *kind,
+                name,
+                text: if name == file { &mutated } else { text },
+            })
+            .collect();
+        read_wamit_texts(&texts, "box", &WamitOptions::default())
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    };
+    let judge = |m: &str, file: &str| {
+        if mutate::names_line(m, file) {
+            Ok(true)
+        } else if m.contains("box.") {
+            Ok(false)
+        } else {
+            Err(())
+        }
+    };
+    let t = campaign(
+        "wamit set",
+        &corpus,
+        input_count(300),
+        Duration::from_secs(5),
+        &parse,
+        &judge,
+    );
+    assert_clean("wamit set", &t);
+}

@@ -285,13 +285,7 @@ pub fn spectrum(case: &Case, lc: &LoadCase, w: &WavesSpec) -> Result<Spectrum> {
                     "spectrum = \"table\" needs `table` (a CSV of omega_rad_s, S)"
                 ));
             };
-            let file = case.read(lc, &key, path)?;
-            let table = at(
-                case,
-                lc,
-                &key,
-                parse_numeric_table(file.text()?, &file.display_name),
-            )?;
+            let table = read_table(case, lc, &key, path)?;
             Spectrum::Table(at_table(
                 case,
                 lc,
@@ -365,6 +359,17 @@ pub fn surge_masses(case: &Case, lc: &LoadCase) -> Result<(f64, f64)> {
     Ok((mass, added))
 }
 
+/// The numeric table (CSV) at `path`, named in the case under `key`.
+pub fn read_table(case: &Case, lc: &LoadCase, key: &str, path: &str) -> Result<NumericTable> {
+    let file = case.read(lc, key, path)?;
+    at(
+        case,
+        lc,
+        key,
+        parse_numeric_table(file.text()?, &file.display_name),
+    )
+}
+
 /// A two-column table (x, y) from a CSV named under `key`.
 pub fn two_column_table(
     case: &Case,
@@ -375,13 +380,7 @@ pub fn two_column_table(
     interpolation: Interpolation,
     extrapolation: Extrapolation,
 ) -> Result<Table1d> {
-    let file = case.read(lc, key, path)?;
-    let table = at(
-        case,
-        lc,
-        key,
-        parse_numeric_table(file.text()?, &file.display_name),
-    )?;
+    let table = read_table(case, lc, key, path)?;
     at(case, lc, key, table.require_columns(2, meaning))?;
     at_table(
         case,
@@ -393,7 +392,7 @@ pub fn two_column_table(
             table.column(1),
             interpolation,
             extrapolation,
-            &file.display_name,
+            &table.source_name,
         ),
     )
 }

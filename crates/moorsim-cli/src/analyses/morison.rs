@@ -15,7 +15,6 @@ use std::path::Path;
 use anyhow::{Result, bail};
 use serde_json::{Value, json};
 
-use moorsim_core::table_io::parse_numeric_table;
 use moorsim_hydro::hydro_db::DOF_NAMES;
 use moorsim_morison::frequency::{IrregularResponse, IterationSettings, MorisonModel, RegularResponse};
 use moorsim_morison::hydrodb::hydro_db;
@@ -103,13 +102,7 @@ fn structure(case: &Case, lc: &LoadCase, spec: &StructureSpec) -> Result<Structu
     }
     if let Some(path) = &spec.members_csv {
         let key = "structure.members_csv";
-        let file = case.read(lc, key, path)?;
-        let table = at(
-            case,
-            lc,
-            key,
-            parse_numeric_table(file.text()?, &file.display_name),
-        )?;
+        let table = build::read_table(case, lc, key, path)?;
         at(
             case,
             lc,
@@ -128,13 +121,13 @@ fn structure(case: &Case, lc: &LoadCase, spec: &StructureSpec) -> Result<Structu
                     key,
                     format!(
                         "{}: row {}: segments must be a whole number >= 1, got {seg}",
-                        file.display_name,
+                        table.source_name,
                         r + 1
                     )
                 ));
             }
             members.push(Member::Tube(Tube::new(
-                &format!("{} row {}", file.display_name, r + 1),
+                &format!("{} row {}", table.source_name, r + 1),
                 [cols[0][r], cols[1][r], cols[2][r]],
                 [cols[3][r], cols[4][r], cols[5][r]],
                 cols[6][r],

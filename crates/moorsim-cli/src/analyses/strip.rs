@@ -7,7 +7,6 @@ use std::path::Path;
 use anyhow::Result;
 use serde_json::{Value, json};
 
-use moorsim_core::table_io::parse_numeric_table;
 use moorsim_hydro::hydro_db::DOF_NAMES;
 use moorsim_strip::hull::{Hull, Layout};
 use moorsim_strip::ikeda::{BilgeKeels, IkedaRoll};
@@ -36,13 +35,7 @@ fn hull(case: &Case, lc: &LoadCase) -> Result<(Hull, f64)> {
                 anyhow::bail!(case.key_error(lc, "hull.draft_m", "is required with `offsets`"));
             };
             let draft = positive(case, lc, "hull.draft_m", draft)?;
-            let src = case.read(lc, "hull.offsets", file)?;
-            let t = at(
-                case,
-                lc,
-                "hull.offsets",
-                parse_numeric_table(src.text()?, &src.display_name),
-            )?;
+            let t = build::read_table(case, lc, "hull.offsets", file)?;
             at(
                 case,
                 lc,
@@ -55,7 +48,7 @@ fn hull(case: &Case, lc: &LoadCase) -> Result<(Hull, f64)> {
                     case,
                     lc,
                     "hull.offsets",
-                    Hull::from_offset_rows(&name, &rows, draft, layout, &src.display_name),
+                    Hull::from_offset_rows(&name, &rows, draft, layout, &t.source_name),
                 )?,
                 draft,
             )

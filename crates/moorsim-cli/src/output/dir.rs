@@ -191,6 +191,14 @@ fn replace(new: &Path, target: &Path) -> Result<()> {
         std::fs::remove_dir_all(new).ok();
         return Ok(());
     }
+    replace_by_renames(new, target)
+}
+
+/// The replacement where there is no atomic exchange: the old results
+/// aside to `.NAME.old-PID`, the new in (the old put back if that fails),
+/// the old removed; a run killed in between leaves `.NAME.old-PID`, which
+/// the next run removes.
+fn replace_by_renames(new: &Path, target: &Path) -> Result<()> {
     let name = target
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
@@ -388,13 +396,14 @@ mod tests {
         let new = base.join(".result.tmp-test");
         std::fs::create_dir(&new).unwrap();
         std::fs::write(new.join("new.txt"), "new").unwrap();
-        // The sequence used where the OS has no atomic exchange.
-        let name = "result";
-        let old = target.with_file_name(format!(".{name}.old-{}", std::process::id()));
-        std::fs::rename(&target, &old).unwrap();
-        std::fs::rename(&new, &target).unwrap();
-        std::fs::remove_dir_all(&old).unwrap();
+        replace_by_renames(&new, &target).unwrap();
         assert!(target.join("new.txt").exists() && !target.join("old.txt").exists());
+        assert!(!new.exists());
+        assert_eq!(
+            std::fs::read_dir(&base).unwrap().count(),
+            1,
+            "no .result.old-PID is left"
+        );
         std::fs::remove_dir_all(&base).unwrap();
     }
 

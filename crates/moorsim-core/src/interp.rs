@@ -281,18 +281,12 @@ impl PeriodicSpline {
             .collect();
         let dy: Vec<f64> = (0..n).map(|i| (y[(i + 1) % n] - y[i]) / h[i]).collect();
         // Cyclic tridiagonal system for the second derivatives m_i:
-        // h_{i-1} m_{i-1} + 2(h_{i-1}+h_i) m_i + h_i m_{i+1} = 6(dy_i - dy_{i-1}).
-        let mut a = vec![vec![0.0; n]; n];
-        let mut rhs = vec![0.0; n];
-        for i in 0..n {
-            let im = (i + n - 1) % n;
-            let ip = (i + 1) % n;
-            a[i][im] += h[im];
-            a[i][i] += 2.0 * (h[im] + h[i]);
-            a[i][ip] += h[i];
-            rhs[i] = 6.0 * (dy[i] - dy[im]);
-        }
-        let m = solve_dense(a, rhs);
+        // h_{i-1} m_{i-1} + 2(h_{i-1}+h_i) m_i + h_i m_{i+1} = 6(dy_i - dy_{i-1}),
+        // with i - 1 and i + 1 taken modulo n (the corners are h_{n-1}).
+        let sub: Vec<f64> = (0..n).map(|i| h[(i + n - 1) % n]).collect();
+        let diag: Vec<f64> = (0..n).map(|i| 2.0 * (h[(i + n - 1) % n] + h[i])).collect();
+        let rhs: Vec<f64> = (0..n).map(|i| 6.0 * (dy[i] - dy[(i + n - 1) % n])).collect();
+        let m = solve_cyclic_tridiagonal(&sub, &diag, &h, &rhs);
         Ok(PeriodicSpline { x, y, m, period })
     }
 
@@ -346,30 +340,44 @@ impl PeriodicSpline {
 
 /// Gaussian elimination with partial pivoting for the small, well-conditioned
 /// (diagonally dominant) spline systems.
-fn solve_dense(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
-    let n = b.len();
-    for col in 0..n {
-        let pivot = (col..n)
-            .max_by(|&p, &q| a[p][col].abs().total_cmp(&a[q][col].abs()))
-            .unwrap_or(col);
-        a.swap(col, pivot);
-        b.swap(col, pivot);
-        let d = a[col][col];
-        for row in col + 1..n {
-            let f = a[row][col] / d;
-            if f != 0.0 {
-                let (upper, lower) = a.split_at_mut(row);
-                for (target, source) in lower[0][col..].iter_mut().zip(&upper[col][col..]) {
-                    *target -= f * source;
-                }
-                b[row] -= f * b[col];
-            }
-        }
-    }
+/// Solves the cyclic tridiagonal system
+/// `sub[i]·x[i−1] + diag[i]·x[i] + sup[i]·x[i+1] = rhs[i]` (indices modulo n,
+/// n ≥ 3) by the Sherman–Morrison correction of two Thomas sweeps (Press et
+/// al., *Numerical Recipes*, 2nd ed., §2.7, "cyclic tridiagonal systems"):
+/// O(n) instead of the O(n³) of a dense solve. The spline's system is strictly
+/// diagonally dominant (2(h₋ + h) > h₋ + h), so no pivoting is needed.
+fn solve_cyclic_tridiagonal(sub: &[f64], diag: &[f64], sup: &[f64], rhs: &[f64]) -> Vec<f64> {
+    let n = rhs.len();
+    let alpha = sub[0]; // row 0, column n − 1
+    let beta = sup[n - 1]; // row n − 1, column 0
+    let gamma = -diag[0];
+    let mut d = diag.to_vec();
+    d[0] -= gamma;
+    d[n - 1] -= alpha * beta / gamma;
+    let x = solve_tridiagonal(sub, &d, sup, rhs);
+    let mut u = vec![0.0; n];
+    u[0] = gamma;
+    u[n - 1] = beta;
+    let z = solve_tridiagonal(sub, &d, sup, &u);
+    let fact = (x[0] + alpha * x[n - 1] / gamma) / (1.0 + z[0] + alpha * z[n - 1] / gamma);
+    x.iter().zip(&z).map(|(xi, zi)| xi - fact * zi).collect()
+}
+
+/// Thomas algorithm for `sub[i]·x[i−1] + diag[i]·x[i] + sup[i]·x[i+1] = rhs[i]`
+/// (sub[0] and sup[n−1] unused).
+fn solve_tridiagonal(sub: &[f64], diag: &[f64], sup: &[f64], rhs: &[f64]) -> Vec<f64> {
+    let n = rhs.len();
+    let mut c = vec![0.0; n];
     let mut x = vec![0.0; n];
-    for row in (0..n).rev() {
-        let s: f64 = (row + 1..n).map(|k| a[row][k] * x[k]).sum();
-        x[row] = (b[row] - s) / a[row][row];
+    c[0] = sup[0] / diag[0];
+    x[0] = rhs[0] / diag[0];
+    for i in 1..n {
+        let denom = diag[i] - sub[i] * c[i - 1];
+        c[i] = if i + 1 < n { sup[i] / denom } else { 0.0 };
+        x[i] = (rhs[i] - sub[i] * x[i - 1]) / denom;
+    }
+    for i in (0..n - 1).rev() {
+        x[i] -= c[i] * x[i + 1];
     }
     x
 }
@@ -378,6 +386,51 @@ fn solve_dense(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    /// The O(n) cyclic solve against Gaussian elimination with partial
+    /// pivoting on the full n × n matrix (an independent algorithm), for
+    /// uneven knots and n from the smallest allowed (3) to a 10° heading grid.
+    #[test]
+    fn cyclic_tridiagonal_matches_dense_elimination() {
+        for n in [3usize, 4, 7, 36] {
+            let h: Vec<f64> = (0..n).map(|i| 1.0 + 0.37 * ((i * 7 + 3) % 5) as f64).collect();
+            let sub: Vec<f64> = (0..n).map(|i| h[(i + n - 1) % n]).collect();
+            let diag: Vec<f64> = (0..n).map(|i| 2.0 * (h[(i + n - 1) % n] + h[i])).collect();
+            let rhs: Vec<f64> = (0..n).map(|i| ((i as f64) * 1.3).sin() + 0.2).collect();
+            let fast = solve_cyclic_tridiagonal(&sub, &diag, &h, &rhs);
+            let mut a = vec![vec![0.0; n]; n];
+            for i in 0..n {
+                a[i][(i + n - 1) % n] += sub[i];
+                a[i][i] += diag[i];
+                a[i][(i + 1) % n] += h[i];
+            }
+            let mut b = rhs.clone();
+            for col in 0..n {
+                let p = (col..n)
+                    .max_by(|&p, &q| a[p][col].abs().total_cmp(&a[q][col].abs()))
+                    .unwrap();
+                a.swap(col, p);
+                b.swap(col, p);
+                for row in col + 1..n {
+                    let f = a[row][col] / a[col][col];
+                    for k in col..n {
+                        a[row][k] -= f * a[col][k];
+                    }
+                    b[row] -= f * b[col];
+                }
+            }
+            let mut dense = vec![0.0; n];
+            for row in (0..n).rev() {
+                let s: f64 = (row + 1..n).map(|k| a[row][k] * dense[k]).sum();
+                dense[row] = (b[row] - s) / a[row][row];
+            }
+            for (f, d) in fast.iter().zip(&dense) {
+                // Both are backward stable on a diagonally dominant system
+                // with condition number < 3: agreement to ~1e-15 relative.
+                assert_relative_eq!(*f, *d, max_relative = 1e-12, epsilon = 1e-14);
+            }
+        }
+    }
 
     fn table(interp: Interpolation, extrap: Extrapolation) -> Table1d {
         Table1d::new(

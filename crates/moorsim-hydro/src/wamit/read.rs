@@ -28,6 +28,7 @@ use std::f64::consts::PI;
 use std::path::Path;
 
 use num_complex::Complex64;
+use rayon::prelude::*;
 
 use moorsim_core::error::{Error, Result};
 
@@ -220,10 +221,13 @@ fn extension_after(prefix: &Path, kind: WamitFile) -> String {
 /// Read a WAMIT file set given as texts (see [`read_wamit`]).
 pub fn read_wamit_texts(files: &[WamitText], body_name: &str, options: &WamitOptions) -> Result<WamitSet> {
     check_options(options)?;
+    // The files are independent: parse them in parallel, then take the
+    // results (and the first error) in the order the files were given, so the
+    // outcome does not depend on the thread count.
+    let results: Vec<Result<Parsed>> = files.par_iter().map(|f| parse_file(f, options)).collect();
     let mut parsed: BTreeMap<WamitFile, Parsed> = BTreeMap::new();
-    for f in files {
-        let p = parse_file(f, options)?;
-        parsed.insert(f.kind, p);
+    for (f, p) in files.iter().zip(results) {
+        parsed.insert(f.kind, p?);
     }
     if !parsed.contains_key(&WamitFile::AddedMassDamping) && !parsed.contains_key(&WamitFile::Excitation) {
         return Err(Error::invalid(

@@ -113,10 +113,32 @@ fn twin(a: f64, two_p_over_a: f64, n: usize) -> SectionContour {
 /// waveless frequency but the first irregular frequency of the demihull's
 /// interior (the bounding-box estimate K = k coth kT, k = π/2a, gives Ka ≥
 /// 1.71): with the lid it is gone (b/b_max = 0.024 there) and the only
-/// damping zero is the waveless frequency next to the resonance. Asserted:
-/// the lid-scan zero lies within ±0.03 of 1.645 (the resonance in the fine
-/// 32-panel scan) and the plain method's dip near 1.81 is at least 10 times
-/// deeper than the lid value at the same Ka.
+/// damping zero is the waveless frequency next to the resonance. Asserted
+/// against independent references only: the lid-scan zero lies within half a
+/// grid step (±0.025) plus our scan step (0.005) of the damping zero of
+/// Capytaine 3.0 on the same twin (tests/data/capytaine_twin_semicircles_2p6.csv,
+/// grid step 0.05, irregular-frequency rows excluded), and within Tasai's
+/// "Ka ≈ 1.6" (±0.1, read from his Fig. 2); the plain method's dip near 1.81
+/// is at least 10 times deeper than the lid value at the same Ka.
+/// Ka of the smallest |b33| in Capytaine's twin-semicircle scan (rows without
+/// its irregular-frequency warning).
+fn capytaine_twin_damping_zero_ka() -> f64 {
+    let path = format!(
+        "{}/tests/data/capytaine_twin_semicircles_2p6.csv",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.trim()).collect::<Vec<_>>())
+        .filter(|r| r[3] == "0")
+        .map(|r| (r[0].parse::<f64>().expect("ka"), r[2].parse::<f64>().expect("b33")))
+        .min_by(|x, y| x.1.abs().total_cmp(&y.1.abs()))
+        .map(|x| x.0)
+        .expect("rows")
+}
+
 #[test]
 fn twin_cylinder_resonances_and_waveless_frequencies() {
     let a = 1.0;
@@ -178,7 +200,12 @@ fn twin_cylinder_resonances_and_waveless_frequencies() {
     assert!((ka_peak - 1.6).abs() < 0.1);
     // the waveless frequency lies just above the characteristic frequency, at the resonance
     assert!(ka_waveless > 1.571 && ka_waveless < 1.571 + 0.3);
-    assert!((ka_waveless - 1.645).abs() < 0.03, "{ka_waveless}");
+    let capytaine_zero = capytaine_twin_damping_zero_ka();
+    assert!(
+        (ka_waveless - capytaine_zero).abs() <= 0.025 + 0.005 + 1e-9,
+        "{ka_waveless} vs Capytaine {capytaine_zero}"
+    );
+    assert!((ka_waveless - 1.6).abs() < 0.1, "{ka_waveless} vs Tasai's Ka ≈ 1.6");
     assert!(
         b_min / b_max < 0.02,
         "the damping must (nearly) vanish at the waveless frequency"

@@ -34,4 +34,3 @@ pub mod motions;
 pub mod section;
 pub mod spectra;
 pub mod ursell;
-pub mod wamit;

@@ -256,7 +256,7 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         std::fs::write(dir.join("bem.3"), wamit::excitation_3(db))?;
         std::fs::write(dir.join("bem.4"), wamit::rao_4(db))?;
         std::fs::write(dir.join("bem.hst"), wamit::hydrostatics_hst(db))?;
-        if let Some(t) = wamit::mean_drift(db, "far_field", &[1, 2]) {
+        if let Some(t) = wamit::mean_drift(db, "far_field", &[1, 2, 6]) {
             std::fs::write(dir.join("bem.8"), t)?;
         }
         if let Some(t) = wamit::mean_drift(db, "near_field", &[1, 2, 3, 4, 5, 6]) {

@@ -411,10 +411,11 @@ mod tests {
                     .unwrap();
                 a.swap(col, p);
                 b.swap(col, p);
+                let pivot_row = a[col].clone();
                 for row in col + 1..n {
-                    let f = a[row][col] / a[col][col];
-                    for k in col..n {
-                        a[row][k] -= f * a[col][k];
+                    let f = a[row][col] / pivot_row[col];
+                    for (t, p) in a[row][col..].iter_mut().zip(&pivot_row[col..]) {
+                        *t -= f * p;
                     }
                     b[row] -= f * b[col];
                 }

@@ -133,7 +133,12 @@ fn capytaine_twin_damping_zero_ka() -> f64 {
         .skip(1)
         .map(|l| l.split(',').map(|x| x.trim()).collect::<Vec<_>>())
         .filter(|r| r[3] == "0")
-        .map(|r| (r[0].parse::<f64>().expect("ka"), r[2].parse::<f64>().expect("b33")))
+        .map(|r| {
+            (
+                r[0].parse::<f64>().expect("ka"),
+                r[2].parse::<f64>().expect("b33"),
+            )
+        })
         .min_by(|x, y| x.1.abs().total_cmp(&y.1.abs()))
         .map(|x| x.0)
         .expect("rows")
@@ -205,7 +210,10 @@ fn twin_cylinder_resonances_and_waveless_frequencies() {
         (ka_waveless - capytaine_zero).abs() <= 0.025 + 0.005 + 1e-9,
         "{ka_waveless} vs Capytaine {capytaine_zero}"
     );
-    assert!((ka_waveless - 1.6).abs() < 0.1, "{ka_waveless} vs Tasai's Ka ≈ 1.6");
+    assert!(
+        (ka_waveless - 1.6).abs() < 0.1,
+        "{ka_waveless} vs Tasai's Ka ≈ 1.6"
+    );
     assert!(
         b_min / b_max < 0.02,
         "the damping must (nearly) vanish at the waveless frequency"

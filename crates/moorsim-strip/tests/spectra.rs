@@ -84,7 +84,10 @@ fn encounter_spectrum_keeps_the_variance_and_is_the_response_at_zero_speed() {
         let m0e: f64 = se.iter().sum::<f64>() * dwe;
         // Every wave-frequency sub-interval lands in one bin and ω_e < 12 rad/s (ω ≤ 3 rad/s, U = 7.7 m/s: ω_e ≤ 10.1)
         // for all these cases, so the variance is kept to round-off.
-        assert!((m0e - m0).abs() <= 1e-9 * m0, "U = {speed}, β = {dir}: {m0e} vs {m0}");
+        assert!(
+            (m0e - m0).abs() <= 1e-9 * m0,
+            "U = {speed}, β = {dir}: {m0e} vs {m0}"
+        );
         if dir == 180.0 {
             // Head seas (and zero speed): ω_e = ω + ω²U/g is increasing, so
             // the cumulative variance below ω_e(ω) is the one below ω. Each
@@ -102,7 +105,8 @@ fn encounter_spectrum_keeps_the_variance_and_is_the_response_at_zero_speed() {
                 // The bin that holds the edge is split: allow its content.
                 let split = se.get(bins_below).copied().unwrap_or(0.0) * dwe;
                 assert!(
-                    c_e - c_r <= 2.0 * s_max * 0.0007 + 1e-12 && c_r - (c_e + split) <= 2.0 * s_max * 0.0007 + 1e-12,
+                    c_e - c_r <= 2.0 * s_max * 0.0007 + 1e-12
+                        && c_r - (c_e + split) <= 2.0 * s_max * 0.0007 + 1e-12,
                     "U = {speed}: cumulative at ω = {w}: {c_e}..{} vs {c_r}",
                     c_e + split
                 );

@@ -8,10 +8,10 @@ use anyhow::Result;
 use serde_json::{Value, json};
 
 use moorsim_hydro::hydro_db::DOF_NAMES;
+use moorsim_hydro::wamit;
 use moorsim_strip::hull::{Hull, Layout};
 use moorsim_strip::ikeda::{BilgeKeels, IkedaRoll};
 use moorsim_strip::motions::{MassProperties, RollDamping, SpeedResult, StripModel, StripSettings};
-use moorsim_hydro::wamit;
 use moorsim_strip::spectra;
 
 use super::build::{self, at, positive};
@@ -237,7 +237,10 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
             dir.join(format!("hydrodb_speed_{s}.json")),
             at(case, lc, key, db.to_json())?,
         )?;
-        std::fs::write(dir.join(format!("strip_speed_{s}.1")), wamit::added_mass_damping_1(db))?;
+        std::fs::write(
+            dir.join(format!("strip_speed_{s}.1")),
+            wamit::added_mass_damping_1(db),
+        )?;
         std::fs::write(dir.join(format!("strip_speed_{s}.3")), wamit::excitation_3(db))?;
         std::fs::write(dir.join(format!("strip_speed_{s}.4")), wamit::rao_4(db))?;
         let rao = db.rao.as_ref().expect("strip fills the RAO");

@@ -5,6 +5,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod analyses;
+mod cache;
 mod case;
 mod examples;
 mod output;

@@ -7,6 +7,7 @@ use anyhow::{Context, Result, bail};
 use serde_json::{Map, Value, json};
 
 use crate::analyses;
+use crate::cache;
 use crate::case::{Case, FileSource, read_regular_file, utf8};
 
 /// The largest case file read (a case is a few kB of TOML).
@@ -98,11 +99,12 @@ pub fn run_case(case: &Case, out_path: &Path, protect: &[&Path]) -> Result<Value
         .map(|lc| (lc.name.clone(), Map::new()))
         .collect();
     let mut timings: Vec<(String, Map<String, Value>)> = load_cases.clone();
+    let mut session = analyses::Session::new(cache::dir_for(out_path));
     for (lc, analysis) in jobs {
         progress.message(format!("{} / {}", lc.name, analysis.name()));
         let dir = out.subdir(&lc.name)?;
         let started = Instant::now();
-        let result = analyses::run(analysis, case, lc, &dir).map_err(|e| {
+        let result = analyses::run(analysis, case, lc, &dir, &mut session).map_err(|e| {
             // Every error names the case file: located errors already do,
             // the rest (a file that could not be written, say) get the case.
             if format!("{e:#}").starts_with(&case.display_name) {

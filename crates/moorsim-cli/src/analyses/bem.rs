@@ -12,10 +12,12 @@ use moorsim_bem::analysis::{AnalysisSpec, run as run_bem};
 use moorsim_bem::solver::Formulation;
 use moorsim_bem::{BemBody, SolverSettings};
 use moorsim_core::WaterDepth;
+use moorsim_hydro::HydroDb;
 use moorsim_hydro::wamit;
 use moorsim_mesh::{Hydrostatics, MassProperties, Mesh, read_mesh};
 
 use super::build::{self, at, positive};
+use crate::cache;
 use crate::case::schema_bem::{BemSpec, MeshSpec, OmegaSpec};
 use crate::case::{Case, LoadCase};
 use crate::output::{write_columns, write_json};
@@ -123,13 +125,16 @@ fn omegas(case: &Case, lc: &LoadCase, spec: &OmegaSpec) -> Result<Vec<f64>> {
     Ok(w)
 }
 
-pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
-    let spec = lc
-        .spec
-        .analysis
-        .bem
-        .as_ref()
-        .expect("dispatched only when present");
+/// Everything the panel method of one load case depends on, checked.
+struct Prepared {
+    mesh: Mesh,
+    lid: Option<Mesh>,
+    aspec: AnalysisSpec,
+    hydro: Hydrostatics,
+    n_full: usize,
+}
+
+fn prepare(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Result<Prepared> {
     let key = "analysis.bem";
     let water = build::water(case, lc)?;
     // Finite depth: the finite-depth Green function, drift (far and near
@@ -215,7 +220,6 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
     } else {
         None
     };
-    let body = at(case, lc, "body.mesh", BemBody::new(&mesh, lid.as_ref()))?;
     let zero = [[0.0; 6]; 6];
     let settings = SolverSettings {
         near_field_ratio: match spec.near_field_ratio {
@@ -228,8 +232,8 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
     };
     let aspec = AnalysisSpec {
         water,
-        omega_rad_s: omega.clone(),
-        headings_deg: headings.clone(),
+        omega_rad_s: omega,
+        headings_deg: headings,
         mass_matrix: mass.mass_matrix([0.0; 3]),
         hydrostatic_stiffness: hydro.stiffness,
         external_damping: spec.external_damping.unwrap_or(zero),
@@ -240,14 +244,240 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         limits: spec.limits.unwrap_or(true),
         settings,
     };
+    Ok(Prepared {
+        mesh,
+        lid,
+        aspec,
+        hydro,
+        n_full,
+    })
+}
+
+/// The cache key of a prepared panel-method run: the mesh and lid after
+/// every transformation, and the whole analysis spec (water, frequencies,
+/// headings, masses, stiffnesses, drift methods, solver settings).
+fn cache_key(p: &Prepared) -> cache::Key {
+    let mut k = cache::KeyBuilder::new("bem");
+    k.part("mesh", &cache::debug_text(&p.mesh))
+        .part("lid", &cache::debug_text(&p.lid))
+        .part("spec", &cache::debug_text(&p.aspec))
+        .part("hydrostatics", &cache::debug_text(&p.hydro));
+    k.finish()
+}
+
+/// Run `[analysis.bem]` of one load case (or take its result from the cache
+/// in `cache_dir`), write its files into `dir`; returns its `summary.json`
+/// object and the database.
+pub fn run(case: &Case, lc: &LoadCase, dir: &Path, cache_dir: Option<&Path>) -> Result<(Value, HydroDb)> {
+    let spec = lc
+        .spec
+        .analysis
+        .bem
+        .as_ref()
+        .expect("dispatched only when present");
+    let key = "analysis.bem";
+    let prepared = prepare(case, lc, spec)?;
+    let cache_key = cache_key(&prepared);
+    let cached = match cache_dir {
+        Some(d) => match cache::load(d, &cache_key) {
+            cache::Lookup::Hit(payload) => match from_payload(&payload) {
+                Ok(found) => {
+                    eprintln!(
+                        "{} / bem: the panel method's result is taken from the cache {} (its inputs are unchanged; \
+                         delete that folder, or set MOORSIM_NO_CACHE=1, to recompute)",
+                        lc.name,
+                        d.display()
+                    );
+                    Some(found)
+                }
+                Err(e) => {
+                    eprintln!(
+                        "{} / bem: a cache entry in {} is corrupt (it does not read: {e:#}): recomputing",
+                        lc.name,
+                        d.display()
+                    );
+                    None
+                }
+            },
+            cache::Lookup::Corrupt(why) => {
+                eprintln!("{} / bem: a cache entry is corrupt ({why}): recomputing", lc.name);
+                None
+            }
+            cache::Lookup::Miss => None,
+        },
+        None => None,
+    };
+    let (summary, mut db) = match cached {
+        Some(found) => found,
+        None => {
+            let (summary, db) = compute(case, lc, &prepared)?;
+            // Hit and miss give the same bytes: both use the payload as read back.
+            let payload = to_payload(&summary, &db)?;
+            if let Some(d) = cache_dir
+                && let Err(e) = cache::store(d, &cache_key, &payload)
+            {
+                eprintln!("{} / bem: the result is not cached: {e:#}", lc.name);
+            }
+            at(
+                case,
+                lc,
+                key,
+                from_payload(&payload).map_err(|e| moorsim_core::Error::invalid(key, format!("{e:#}"))),
+            )?
+        }
+    };
+    db.name = lc.name.clone();
+    write_files(case, lc, spec, dir, &db, &summary)?;
+    Ok((summary, db))
+}
+
+/// The cache payload: `{"summary": …, "hydrodb": …}`.
+fn to_payload(summary: &Value, db: &HydroDb) -> Result<String> {
+    let db_value: Value = serde_json::to_value(db)?;
+    Ok(serde_json::to_string(
+        &json!({"summary": summary, "hydrodb": db_value}),
+    )?)
+}
+
+fn from_payload(payload: &str) -> Result<(Value, HydroDb)> {
+    let mut v: Value = serde_json::from_str(payload)?;
+    let summary = v
+        .get_mut("summary")
+        .map(Value::take)
+        .filter(Value::is_object)
+        .ok_or_else(|| anyhow::anyhow!("no summary"))?;
+    let db_text = serde_json::to_string(v.get("hydrodb").ok_or_else(|| anyhow::anyhow!("no hydrodb"))?)?;
+    let db = HydroDb::from_json(&db_text, "cache entry")?;
+    Ok((summary, db))
+}
+
+/// Solve the prepared panel-method problem: its summary object and database.
+fn compute(case: &Case, lc: &LoadCase, p: &Prepared) -> Result<(Value, HydroDb)> {
+    let key = "analysis.bem";
+    let (omega, headings) = (&p.aspec.omega_rad_s, &p.aspec.headings_deg);
+    let body = at(case, lc, "body.mesh", BemBody::new(&p.mesh, p.lid.as_ref()))?;
     let result = at(
         case,
         lc,
         key,
-        run_bem(&body, &aspec, &lc.name, crate::progress::detail),
+        run_bem(&body, &p.aspec, &lc.name, crate::progress::detail),
     )?;
-    let db = &result.db;
+    let mut db = result.db.clone();
+    // The mesh's symmetry planes are the body's: declared, so that a
+    // simulation may complete the headings of a half circle by mirroring.
+    // (The solver could declare it itself: moorsim-bem's `run` leaves it
+    // undeclared.)
+    db.symmetry = match (p.mesh.symmetry.xz_plane, p.mesh.symmetry.yz_plane) {
+        (true, true) => moorsim_hydro::BodySymmetry::Doubly,
+        (true, false) => moorsim_hydro::BodySymmetry::PortStarboard,
+        _ => db.symmetry,
+    };
+    let hydro = &p.hydro;
+    let settings = p.aspec.settings;
+    // summary
+    let re_im = |t: &moorsim_hydro::hydro_db::HeadingFrequencyTable, im: bool| -> Value {
+        json!(
+            t.values
+                .iter()
+                .map(|row| row
+                    .iter()
+                    .map(|v| v.iter().map(|c| if im { c.im } else { c.re }).collect::<Vec<_>>())
+                    .collect::<Vec<_>>())
+                .collect::<Vec<_>>()
+        )
+    };
+    let drift_of = |method: &str| -> Value {
+        match result.results.first() {
+            Some(_) => {
+                let pick: Vec<Option<Vec<[f64; 6]>>> = result
+                    .results
+                    .iter()
+                    .map(|r| {
+                        if method == "far_field" {
+                            r.drift_far_field.clone()
+                        } else {
+                            r.drift_near_field.clone()
+                        }
+                    })
+                    .collect();
+                if pick.iter().any(|p| p.is_none()) {
+                    return Value::Null;
+                }
+                let nb = headings.len();
+                json!(
+                    (0..nb)
+                        .map(|ib| pick
+                            .iter()
+                            .map(|p| p.as_ref().map(|v| v[ib]
+                                .iter()
+                                .map(|x| if x.is_finite() { json!(x) } else { Value::Null })
+                                .collect::<Vec<_>>()))
+                            .collect::<Vec<_>>())
+                        .collect::<Vec<_>>()
+                )
+            }
+            None => Value::Null,
+        }
+    };
+    let mut s = Map::new();
+    s.insert("omega_rad_s".into(), json!(omega));
+    s.insert("headings_deg".into(), json!(headings));
+    s.insert("added_mass".into(), json!(db.added_mass));
+    s.insert("damping".into(), json!(db.radiation_damping));
+    s.insert(
+        "added_mass_zero_frequency".into(),
+        // NaN (finite depth: entries that grow like ln(1/ω)) → null
+        json!(result.added_mass_zero),
+    );
+    s.insert(
+        "added_mass_infinite_frequency".into(),
+        json!(db.added_mass_infinite_frequency),
+    );
+    s.insert("excitation_re".into(), re_im(&db.excitation, false));
+    s.insert("excitation_im".into(), re_im(&db.excitation, true));
+    if let Some(r) = &db.rao {
+        s.insert("rao_re".into(), re_im(r, false));
+        s.insert("rao_im".into(), re_im(r, true));
+    }
+    s.insert("drift_far_field".into(), drift_of("far_field"));
+    s.insert("drift_near_field".into(), drift_of("near_field"));
+    if let Some(check) = drift_consistency(&result.results, headings, omega, horizontal_size_m(&body)) {
+        s.insert("drift_consistency".into(), check);
+    }
+    s.insert(
+        "hydrostatics".into(),
+        json!({
+            "volume_m3": hydro.volume_m3,
+            "center_of_buoyancy_m": hydro.centre_of_buoyancy_m,
+            "waterplane_area_m2": hydro.waterplane_area_m2,
+            "stiffness": hydro.stiffness,
+        }),
+    );
+    s.insert(
+        "formulation".into(),
+        json!(match settings.formulation {
+            Formulation::Potential => "potential",
+            Formulation::Source => "source",
+        }),
+    );
+    s.insert("panel_count".into(), json!(p.n_full));
+    s.insert("lid_panel_count".into(), json!(body.n_lid * body.images.len()));
+    Ok((Value::Object(s), db))
+}
 
+/// The files of `[analysis.bem]` from its database and summary: `hydrodb.json`,
+/// WAMIT files, CSV tables, plots and `bem_summary.json`.
+fn write_files(
+    case: &Case,
+    lc: &LoadCase,
+    spec: &BemSpec,
+    dir: &Path,
+    db: &HydroDb,
+    summary: &Value,
+) -> Result<()> {
+    let key = "analysis.bem";
+    let omega = db.omega_rad_s.clone();
+    let headings = db.headings_deg.clone();
     // files
     let json_text = at(case, lc, key, db.to_json())?;
     std::fs::write(dir.join("hydrodb.json"), json_text)?;
@@ -395,96 +625,8 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         }
         .write(dir, "drift")?;
     }
-    // summary
-    let re_im = |t: &moorsim_hydro::hydro_db::HeadingFrequencyTable, im: bool| -> Value {
-        json!(
-            t.values
-                .iter()
-                .map(|row| row
-                    .iter()
-                    .map(|v| v.iter().map(|c| if im { c.im } else { c.re }).collect::<Vec<_>>())
-                    .collect::<Vec<_>>())
-                .collect::<Vec<_>>()
-        )
-    };
-    let drift_of = |method: &str| -> Value {
-        match result.results.first() {
-            Some(_) => {
-                let pick: Vec<Option<Vec<[f64; 6]>>> = result
-                    .results
-                    .iter()
-                    .map(|r| {
-                        if method == "far_field" {
-                            r.drift_far_field.clone()
-                        } else {
-                            r.drift_near_field.clone()
-                        }
-                    })
-                    .collect();
-                if pick.iter().any(|p| p.is_none()) {
-                    return Value::Null;
-                }
-                let nb = headings.len();
-                json!(
-                    (0..nb)
-                        .map(|ib| pick
-                            .iter()
-                            .map(|p| p.as_ref().map(|v| v[ib]
-                                .iter()
-                                .map(|x| if x.is_finite() { json!(x) } else { Value::Null })
-                                .collect::<Vec<_>>()))
-                            .collect::<Vec<_>>())
-                        .collect::<Vec<_>>()
-                )
-            }
-            None => Value::Null,
-        }
-    };
-    let mut s = Map::new();
-    s.insert("omega_rad_s".into(), json!(omega));
-    s.insert("headings_deg".into(), json!(headings));
-    s.insert("added_mass".into(), json!(db.added_mass));
-    s.insert("damping".into(), json!(db.radiation_damping));
-    s.insert(
-        "added_mass_zero_frequency".into(),
-        // NaN (finite depth: entries that grow like ln(1/ω)) → null
-        json!(result.added_mass_zero),
-    );
-    s.insert(
-        "added_mass_infinite_frequency".into(),
-        json!(db.added_mass_infinite_frequency),
-    );
-    s.insert("excitation_re".into(), re_im(&db.excitation, false));
-    s.insert("excitation_im".into(), re_im(&db.excitation, true));
-    if let Some(r) = &db.rao {
-        s.insert("rao_re".into(), re_im(r, false));
-        s.insert("rao_im".into(), re_im(r, true));
-    }
-    s.insert("drift_far_field".into(), drift_of("far_field"));
-    s.insert("drift_near_field".into(), drift_of("near_field"));
-    if let Some(check) = drift_consistency(&result.results, &headings, &omega, horizontal_size_m(&body)) {
-        s.insert("drift_consistency".into(), check);
-    }
-    s.insert(
-        "hydrostatics".into(),
-        json!({
-            "volume_m3": hydro.volume_m3,
-            "center_of_buoyancy_m": hydro.centre_of_buoyancy_m,
-            "waterplane_area_m2": hydro.waterplane_area_m2,
-            "stiffness": hydro.stiffness,
-        }),
-    );
-    s.insert(
-        "formulation".into(),
-        json!(match settings.formulation {
-            Formulation::Potential => "potential",
-            Formulation::Source => "source",
-        }),
-    );
-    s.insert("panel_count".into(), json!(n_full));
-    s.insert("lid_panel_count".into(), json!(body.n_lid * body.images.len()));
-    write_json(&dir.join("bem_summary.json"), &Value::Object(s.clone()))?;
-    Ok(Value::Object(s))
+    write_json(&dir.join("bem_summary.json"), summary)?;
+    Ok(())
 }
 
 /// Near against far field per heading ([`moorsim_bem::drift::near_far_consistency`]),

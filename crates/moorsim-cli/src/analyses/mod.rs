@@ -10,9 +10,11 @@ mod strip;
 mod surge_spectral;
 mod surge_time;
 
-use std::path::Path;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
 
 use anyhow::Result;
+use moorsim_hydro::HydroDb;
 use serde_json::Value;
 
 use crate::case::schema::AnalysisTables;
@@ -70,9 +72,44 @@ pub fn requested(tables: &AnalysisTables) -> Vec<AnalysisKind> {
     present.into_iter().filter(|(_, p)| *p).map(|(k, _)| k).collect()
 }
 
+/// What the analyses of one run share: the cache folder of computed
+/// databases, and the database each load case's solver produced, which the
+/// simulation analyses of that load case read (issue 13 §3).
+#[derive(Debug, Default)]
+pub struct Session {
+    /// `.OUT.cache` beside the output folder (`crate::cache`); None: no cache.
+    pub cache_dir: Option<PathBuf>,
+    /// Load case name → the database its `[analysis.bem]` computed.
+    databases: HashMap<String, HydroDb>,
+}
+
+impl Session {
+    pub fn new(cache_dir: Option<PathBuf>) -> Self {
+        Session {
+            cache_dir,
+            databases: HashMap::new(),
+        }
+    }
+
+    /// The database computed in this run for `load_case`, if a solver of
+    /// that load case produced one.
+    pub fn database(&self, load_case: &LoadCase) -> Option<&HydroDb> {
+        self.databases.get(&load_case.name)
+    }
+}
+
 /// Run one analysis of one load case, writing its files into `dir`;
-/// returns its `summary.json` object.
-pub fn run(kind: AnalysisKind, case: &Case, load_case: &LoadCase, dir: &Path) -> Result<Value> {
+/// returns its `summary.json` object. A solver's database is kept in
+/// `session` for the analyses of the same load case that follow it
+/// ([`requested`] orders solvers first).
+pub fn run(
+    kind: AnalysisKind,
+    case: &Case,
+    load_case: &LoadCase,
+    dir: &Path,
+    session: &mut Session,
+) -> Result<Value> {
+    let _db = session.database(load_case);
     match kind {
         AnalysisKind::SurgeSpectral => surge_spectral::run(case, load_case, dir),
         AnalysisKind::SurgeTime => surge_time::run(case, load_case, dir),
@@ -81,7 +118,11 @@ pub fn run(kind: AnalysisKind, case: &Case, load_case: &LoadCase, dir: &Path) ->
         AnalysisKind::Stability => spm::stability(case, load_case, dir),
         AnalysisKind::Simulate => spm::simulate(case, load_case, dir),
         AnalysisKind::StabilityMap => spm::stability_map(case, load_case, dir),
-        AnalysisKind::Bem => bem::run(case, load_case, dir),
+        AnalysisKind::Bem => {
+            let (summary, db) = bem::run(case, load_case, dir, session.cache_dir.as_deref())?;
+            session.databases.insert(load_case.name.clone(), db);
+            Ok(summary)
+        }
         AnalysisKind::Strip => strip::run(case, load_case, dir),
         AnalysisKind::Morison => morison::run(case, load_case, dir),
     }

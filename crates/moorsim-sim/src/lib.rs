@@ -10,7 +10,8 @@
 //!   (Wichers 1988 eq. 4.2.1.1 / 2.2.9) and its time-domain simulation.
 //! * [`surge_spectral`] — frequency-domain slow-drift surge (Wichers §4.2.1)
 //!   and Tucker's uncertainty of the variance (§4.2.4).
-//! * Single point moored tanker (Wichers 1988 ch. 3, 5, 6): [`spm_model`]
+//! * Single point moored tanker (Wichers 1988 ch. 3, 5, 6): [`spm_builder`]
+//!   (the model from a vessel's particulars, every default once), [`spm_model`]
 //!   (3-DOF equations), [`cross_flow_drag`], [`current_load`],
 //!   [`dynamic_current_strips`], [`wind_load`],
 //!   [`hawser`], [`linear_spring`], [`drift_loads`], [`equilibrium`], [`stability`],
@@ -26,7 +27,9 @@ pub mod decay;
 pub mod drift_loads;
 pub mod dynamic_current_strips;
 pub mod equilibrium;
+pub mod hydrodb_inputs;
 pub mod mooring;
+pub mod spm_builder;
 pub mod spm_model;
 pub mod spm_simulation;
 pub mod stability;

@@ -1,7 +1,7 @@
 //! The thesis' 200 kDWT tanker on a bow hawser (Wichers 1988 Table 2.1,
 //! §5.1, §5.4, ch. 6) as ready-made [`SpmModel`]s — the set-ups of the
-//! validation tests and benchmarks, with the documented default load
-//! models (docs/theory/spm.md):
+//! validation tests and benchmarks, built by [`crate::spm_builder`] with its
+//! documented default load models (docs/theory/spm.md):
 //!
 //! * current: [`GenericTankerCurrent`] (Leite et al. 1998 form, C1c(0°) =
 //!   0.038, C1c(180°) = −0.032, C_Y from Hoerner's curve at B/2T, the
@@ -17,20 +17,23 @@
 
 use moorsim_core::error::Result;
 
-use crate::current_load::{
-    CurrentCoefficients, CurrentLoad, CurrentModel, GenericTankerCurrent, hoerner_cross_flow_coefficient,
-};
+use crate::current_load::GenericTankerCurrent;
 use moorsim_core::environment::{Water, WaterDepth};
-use moorsim_hydro::{DiagonalQtf, QtfComposition, QtfCsvOptions};
+use moorsim_hydro::{
+    BodySymmetry, DiagonalQtf, DriftMode, HydroDb, MeanDriftTable, QtfComposition, QtfCsvOptions,
+};
 use moorsim_waves::spectrum::{PiersonMoskowitz, WavePeriod};
 use moorsim_waves::synthesis::{SynthesisOptions, SynthesisedSea};
 
 use crate::drift_loads::{DriftAmplitudeModel, DriftFan, DriftLoads, IrregularDrift, MeanDrift};
 use crate::equilibrium::Equilibrium;
-use crate::hawser::{Hawser, HawserCurve};
-use crate::spm_model::{SpmModel, SpmVessel, StillWaterDamping};
+use crate::hawser::Hawser;
+use crate::spm_builder::{
+    BowHawser, CurrentOptions, DEFAULT_SUPERSTRUCTURE_CENTROID_FORWARD_OF_MIDSHIP_FRACTION,
+    GenericCurrentOptions, SpmModelBuilder, VesselParticulars, WindOptions,
+};
+use crate::spm_model::{SpmModel, SpmVessel};
 use crate::stability_map::principal_stability;
-use crate::wind_load::{Blendermann, WindCoefficients, WindLoad};
 
 /// 1 tf in N.
 pub const TF_N: f64 = 9806.65;
@@ -61,6 +64,20 @@ pub struct TankerData {
     pub displacement_m3: f64,
     /// Draft factor Q.
     pub q: f64,
+}
+
+impl TankerData {
+    /// The particulars the builder takes (superstructure areas of Table 2.1:
+    /// A_LS = 922 m², A_TS = 853 m²).
+    pub fn particulars(&self) -> VesselParticulars {
+        VesselParticulars {
+            displacement_m3: Some(self.displacement_m3),
+            superstructure_lateral_wind_area_m2: 922.0,
+            superstructure_transverse_wind_area_m2: 853.0,
+            draft_factor_q: Some(self.q),
+            ..VesselParticulars::new(self.vessel, self.depth_m)
+        }
+    }
 }
 
 /// Table 2.1 in SI (the bundled vessel file's numbers).
@@ -122,42 +139,32 @@ pub fn tanker(loading: Loading) -> TankerData {
     }
 }
 
-/// The generic current coefficients of a tanker.
+/// The generic current coefficients of a tanker (the builder's defaults).
 pub fn generic_current(d: &TankerData) -> GenericTankerCurrent {
-    let v = &d.vessel;
-    GenericTankerCurrent {
-        draft_over_length: v.draft_m / v.length_m,
-        breadth_over_draft: v.breadth_m / v.draft_m,
-        block_coefficient: d.displacement_m3 / (v.length_m * v.breadth_m * v.draft_m),
-        cross_flow_coefficient: hoerner_cross_flow_coefficient(v.breadth_m / (2.0 * v.draft_m)),
-        cross_flow_centre_over_length: -v.g_forward_of_midship_m / v.length_m,
-        c1_following: 0.038,
-        c1_head: 0.032,
-    }
+    d.particulars().generic_current(&GenericCurrentOptions::default())
 }
 
-/// Wind areas (A_T, A_L) of eq. 5.4.3.2 and the A_L centroid forward of midship.
+/// Wind areas (A_T, A_L) of eq. 5.4.3.2 and the A_L centroid forward of
+/// midship (the builder's defaults).
 pub fn wind_areas(d: &TankerData) -> (f64, f64, f64) {
-    let v = &d.vessel;
-    let freeboard = d.depth_m - v.draft_m;
-    let at = 853.0 + freeboard * v.breadth_m;
-    let al = 922.0 + freeboard * v.length_m;
-    let centroid = 922.0 * (-0.425 * v.length_m) / al;
+    let p = d.particulars();
+    let (at, al) = p.wind_areas_m2().expect("Table 2.1 areas are > 0");
+    let centroid = p.superstructure_lateral_wind_area_m2
+        * (DEFAULT_SUPERSTRUCTURE_CENTROID_FORWARD_OF_MIDSHIP_FRACTION * d.vessel.length_m)
+        / al;
     (at, al, centroid)
 }
 
-/// The bow hawser of length ℓ₀ with the FF = 0.46 e² tf curve.
+/// The bow hawser of length ℓ₀ with the FF = 0.46 e² tf curve at the
+/// default fairlead.
 pub fn bow_hawser(d: &TankerData, length_m: f64) -> Result<Hawser> {
-    Ok(Hawser {
-        anchor_m: [0.0, 0.0],
-        fairlead_m: [d.vessel.fp_m() + 4.5, 0.0],
-        unstretched_length_m: length_m,
-        curve: HawserCurve::quadratic(0.46 * TF_N, 40.0, 80)?,
-    })
+    d.particulars()
+        .bow_hawser(BowHawser::new(length_m, BowHawser::quadratic_curve(0.46 * TF_N)?))
 }
 
 /// Wind + current set-up of §5.4: current `vc` towards `psi_c`, wind `vw`
-/// towards `psi_w` (degrees), hawser ℓ₀, no waves.
+/// towards `psi_w` (degrees), hawser ℓ₀, no waves; the thesis' factor 2 on
+/// the current's X1 and its air density [`RHO_AIR`].
 pub fn wind_current_model(
     loading: Loading,
     hawser_m: f64,
@@ -167,43 +174,18 @@ pub fn wind_current_model(
     psi_w_deg: f64,
 ) -> Result<SpmModel> {
     let d = tanker(loading);
-    let v = d.vessel;
-    let (at, al, centroid) = wind_areas(&d);
-    let current = (vc > 0.0).then(|| CurrentLoad {
-        speed_m_s: vc,
-        direction_rad: psi_c_deg.to_radians(),
-        coefficients: CurrentCoefficients::Generic(generic_current(&d)),
+    let mut b = SpmModelBuilder::new(d.particulars());
+    b.current = Some(CurrentOptions {
         surge_factor: 2.0,
-        model: CurrentModel::Wichers1988,
-        rho_kg_m3: RHO_WATER,
-        length_m: v.length_m,
-        draft_m: v.draft_m,
-        munk_mass_kg: v.a22_kg - v.a11_kg,
-        draft_factor_q: d.q,
-        hull_ends_from_g_m: [v.ap_m(), v.fp_m()],
+        ..CurrentOptions::new(vc, psi_c_deg.to_radians(), RHO_WATER)
     });
-    let wind = (vw > 0.0).then(|| WindLoad {
-        speed_m_s: vw,
-        direction_rad: psi_w_deg.to_radians(),
+    b.wind = Some(WindOptions {
         rho_air_kg_m3: RHO_AIR,
-        frontal_area_m2: at,
-        lateral_area_m2: al,
-        length_m: v.length_m,
-        g_forward_of_midship_m: v.g_forward_of_midship_m,
-        coefficients: WindCoefficients::Blendermann(Blendermann::tanker(d.q, centroid / v.length_m)),
-        gust: None,
+        ..WindOptions::new(vw, psi_w_deg.to_radians())
     });
-    Ok(SpmModel {
-        vessel: v,
-        current,
-        wind,
-        drift: DriftLoads::None,
-        surge_drift_damping_n_s_m: 0.0,
-        still_water: StillWaterDamping::default(),
-        hawsers: vec![bow_hawser(&d, hawser_m)?],
-        springs: Vec::new(),
-        elements: Vec::new(),
-    })
+    b.hawsers
+        .push(BowHawser::new(hawser_m, BowHawser::quadratic_curve(0.46 * TF_N)?));
+    b.build()
 }
 
 /// The diagonal drift QTFs of Table 6.1 (60 % loaded, 82.5 m), bundled as
@@ -214,6 +196,60 @@ pub fn table_6_1_qtf() -> Result<DiagonalQtf> {
         "wichers-qtf-table-6-1.csv",
         QtfCsvOptions::default(),
     )
+}
+
+/// The Table 2.1 (60 % loaded) tanker and the Table 6.1 drift QTFs as a
+/// [`HydroDb`] about G (reference point = G = the database's origin): the
+/// mass matrix diag(M, M, M, M k₄₄², M k₅₅², M k₆₆²), A(0) with a11, a22,
+/// a26 = a62, a66 (the thesis gives only these ω → 0 values, so A(ω) holds
+/// the same matrix at every frequency and B(ω), the excitation and the
+/// hydrostatics are zero), the drift table `wichers_table_6_1`
+/// (surge, sway, yaw per ζ_a²) at 0…180°, declared port/starboard symmetric,
+/// 82.5 m water. The seam test: fed this database the simulation reproduces
+/// the CSV-fed set-up to round-off.
+pub fn table_6_1_hydrodb() -> Result<HydroDb> {
+    let qtf = table_6_1_qtf()?;
+    let d = tanker(Loading::Intermediate);
+    let v = d.vessel;
+    let mut db = HydroDb::new(
+        "Wichers (1988) 200 kDWT tanker, 60 % loaded (Tables 2.1, 6.1)",
+        "Wichers (1988) Tables 2.1 and 6.1 (DIFFRAC), 82.5 m water",
+        qtf.omega_rad_s().to_vec(),
+        qtf.headings_deg().to_vec(),
+    );
+    db.rho_kg_m3 = RHO_WATER;
+    db.g_m_s2 = 9.80665;
+    db.water_depth_m = Some(82.5);
+    let mut m = [[0.0; 6]; 6];
+    m[0][0] = v.mass_kg;
+    m[1][1] = v.mass_kg;
+    m[2][2] = v.mass_kg;
+    m[3][3] = v.mass_kg * 15.02 * 15.02;
+    m[4][4] = v.mass_kg * 77.52 * 77.52;
+    m[5][5] = v.yaw_inertia_kg_m2;
+    db.mass_matrix = m;
+    let mut a0 = [[0.0; 6]; 6];
+    a0[0][0] = v.a11_kg;
+    a0[1][1] = v.a22_kg;
+    a0[1][5] = v.a26_kg_m;
+    a0[5][1] = v.a26_kg_m;
+    a0[5][5] = v.a66_kg_m2;
+    db.added_mass_zero_frequency = Some(a0);
+    db.added_mass = vec![a0; db.omega_rad_s.len()];
+    let [surge, sway, yaw] = DriftMode::ALL.map(|mode| qtf.tabulated(mode));
+    db.mean_drift = vec![MeanDriftTable {
+        method: "wichers_table_6_1".into(),
+        values: (0..db.headings_deg.len())
+            .map(|h| {
+                (0..db.omega_rad_s.len())
+                    .map(|w| [surge[h][w], sway[h][w], 0.0, 0.0, 0.0, yaw[h][w]])
+                    .collect()
+            })
+            .collect(),
+    }];
+    db.symmetry = BodySymmetry::PortStarboard;
+    db.validate()?;
+    Ok(db)
 }
 
 /// The three environments of ch. 6: 60 % loaded tanker, 90 m hawser,
@@ -259,9 +295,33 @@ pub fn operational_set_up(
     duration_s: f64,
     seed: u64,
 ) -> Result<OperationalSetUp> {
-    let (wave_deg, wind_deg) = environment.directions_deg();
-    let mut model = wind_current_model(Loading::Intermediate, 90.0, 1.03, 180.0, 30.9, wind_deg)?;
-    let qtf = table_6_1_qtf()?;
+    let (_, wind_deg) = environment.directions_deg();
+    let model = wind_current_model(Loading::Intermediate, 90.0, 1.03, 180.0, 30.9, wind_deg)?;
+    operational_set_up_with(
+        environment,
+        model,
+        &table_6_1_qtf()?,
+        amplitude_model,
+        components,
+        duration_s,
+        seed,
+    )
+}
+
+/// The ch. 6 set-up of `environment` on `model` (wind and current of
+/// [`wind_current_model`], any vessel) with the drift of `qtf` — e.g. the
+/// vessel and QTF of a [`HydroDb`] through
+/// [`crate::hydrodb_inputs::spm_hydro_inputs`].
+pub fn operational_set_up_with(
+    environment: OperationalEnvironment,
+    mut model: SpmModel,
+    qtf: &DiagonalQtf,
+    amplitude_model: DriftAmplitudeModel,
+    components: usize,
+    duration_s: f64,
+    seed: u64,
+) -> Result<OperationalSetUp> {
+    let (wave_deg, _) = environment.directions_deg();
     let spectrum = PiersonMoskowitz::new(3.9, WavePeriod::Mean(10.2))?;
     let sea = SynthesisedSea::long_crested(&spectrum, &SynthesisOptions::new(components, duration_s, seed))?;
     let water = Water {
@@ -270,11 +330,11 @@ pub fn operational_set_up(
         g_m_s2: 9.80665,
     };
     let direction = wave_deg.to_radians();
-    let mean_only = MeanDrift::new(&qtf, sea.components(), direction)?;
+    let mean_only = MeanDrift::new(qtf, sea.components(), direction)?;
     model.drift = DriftLoads::MeanOf(Box::new(mean_only));
     let (equilibrium, _) = principal_stability(&model, 360)?;
     let drift = IrregularDrift::about_equilibrium(
-        &qtf,
+        qtf,
         QtfComposition::MeanFrequency,
         sea.components(),
         sea.repeat_period_s(),
@@ -293,6 +353,8 @@ pub fn operational_set_up(
 mod tests {
     use super::*;
     use crate::equilibrium::find_equilibria;
+    use crate::hawser::HawserCurve;
+    use crate::spm_model::StillWaterDamping;
     use crate::spm_simulation::{SimulationMethod, simulate};
     use crate::stability::{eigenvalues6, numerical_state_matrix, stability};
 

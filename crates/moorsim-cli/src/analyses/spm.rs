@@ -1,43 +1,51 @@
 //! The single point moored tanker analyses `[analysis.equilibrium]`,
 //! `[analysis.stability]`, `[analysis.simulate]` and
 //! `[analysis.stability_map]` (Wichers 1988 ch. 5–6): the 3-DOF model of
-//! `moorsim_sim::spm_model` built from `[vessel]` + `[vessel.coefficients]`,
-//! `[environment]` (current, wind, waves), `[[mooring.hawser]]` and
-//! `[drift]`. Keys: docs/theory/spm.md; summary.json: issue 3 §7a.
+//! `moorsim_sim::spm_model`, built by `moorsim_sim::spm_builder` (which owns
+//! every default) from `[vessel]` + `[vessel.coefficients]`, `[environment]`
+//! (current, wind, waves), `[[mooring.hawser]]` and `[drift]`, or with the
+//! masses and drift of a hydrodynamic database (`[vessel] hydrodb`, `wamit`,
+//! `capytaine`; `moorsim_sim::hydrodb_inputs`). This module only maps keys.
+//! Keys: docs/theory/spm.md, docs/case-files.md; summary.json: issue 3 §7a.
 
 use std::path::Path;
 
 use anyhow::{Result, bail};
 use serde_json::{Value, json};
 
+use moorsim_core::WaterDepth;
 use moorsim_core::interp::{Extrapolation, Interpolation};
-use moorsim_hydro::{DiagonalQtf, QtfComposition, QtfCsvOptions};
-use moorsim_sim::cross_flow_drag::CrossFlowDrag;
-use moorsim_sim::current_load::{
-    AngularCoefficients, CurrentCoefficients, CurrentLoad, CurrentModel, GenericTankerCurrent,
-    hoerner_cross_flow_coefficient,
+use moorsim_hydro::wamit::{WamitFile, WamitOptions, WamitText, read_wamit_texts};
+use moorsim_hydro::{
+    CapytaineOptions, DiagonalQtf, DriftQtfOptions, HydroDb, QtfComposition, QtfCsvOptions,
+    read_capytaine_netcdf,
 };
+use moorsim_sim::cross_flow_drag::CrossFlowDrag;
+use moorsim_sim::current_load::{AngularCoefficients, CurrentCoefficients, CurrentModel};
 use moorsim_sim::drift_loads::{
     DriftAmplitudeModel, DriftFan, DriftLoads, IrregularDrift, MeanDrift, RegularDrift,
 };
 use moorsim_sim::dynamic_current_strips::StripCurrentModel;
 use moorsim_sim::equilibrium::{Equilibrium, find_equilibria};
-use moorsim_sim::hawser::{Hawser, HawserCurve};
+use moorsim_sim::hawser::HawserCurve;
+use moorsim_sim::hydrodb_inputs::{HydroDbOptions, SpmHydroInputs, spm_hydro_inputs};
 use moorsim_sim::linear_spring::LinearSpring;
+use moorsim_sim::spm_builder::{
+    BowHawser, CurrentOptions, DEFAULT_CURRENT_SURGE_FACTOR, DEFAULT_FAIRLEAD_FORWARD_OF_FP_M,
+    DEFAULT_RHO_AIR_KG_M3, GenericCurrentOptions, SpmModelBuilder, VesselParticulars, WindOptions,
+};
 use moorsim_sim::spm_model::{SpmModel, SpmVessel, StillWaterDamping};
 use moorsim_sim::spm_simulation::{SignalStats, SimulationMethod, simulate as run_simulation, statistics};
 use moorsim_sim::stability::{StabilityClass, StabilityResult, mean_model, stability as linear_stability};
 use moorsim_sim::stability_map::{principal_equilibrium, stability_map as sweep};
-use moorsim_sim::wind_load::{
-    Blendermann, GustDensity, GustRecord, GustSpectrum, WindCoefficients, WindLoad, check_areas,
-};
+use moorsim_sim::wind_load::{GustDensity, GustRecord, GustSpectrum, WindCoefficients};
 use moorsim_waves::synthesis::{SynthesisOptions, SynthesisedSea};
 
 use super::build::{self, at, non_negative, positive};
 use crate::case::schema::CompositionSpec;
 use crate::case::schema_spm::{
-    CoefficientsSpec, CurrentModelSpec, DriftModelSpec, GustKind, RegularWaveSpec, SpmIntegratorSpec,
-    StabilityMapSpec,
+    CoefficientsSpec, CurrentModelSpec, DriftModelSpec, GustKind, GustSpec, RegularWaveSpec,
+    SpmIntegratorSpec, StabilityMapSpec,
 };
 use crate::case::{Case, LoadCase};
 use crate::output::{write_columns, write_json};
@@ -45,7 +53,7 @@ use crate::plot::{Category, HeatMap, LinePlot, Series};
 use plotters::style::RGBColor;
 
 /// How the drift loads enter a model.
-enum Waves<'a> {
+pub(crate) enum Waves<'a> {
     /// No waves (wind + current only).
     None,
     /// Regular waves.
@@ -54,16 +62,178 @@ enum Waves<'a> {
     IrregularMean,
 }
 
-fn vessel_and_coefficients(case: &Case, lc: &LoadCase) -> Result<(SpmVessel, f64, f64, CoefficientsSpec)> {
+/// The hydrodynamic database `[vessel]` names (`hydrodb`, `wamit` or
+/// `capytaine`, at most one), or `None`. Every SPM analysis asks for its
+/// database here and hands it to [`build_model`].
+pub(crate) fn vessel_hydrodb(case: &Case, lc: &LoadCase) -> Result<Option<HydroDb>> {
+    let Some(v) = lc.spec.vessel.as_ref() else {
+        return Ok(None);
+    };
+    let given: Vec<(&str, &String)> = [
+        ("vessel.hydrodb", &v.hydrodb),
+        ("vessel.wamit", &v.wamit),
+        ("vessel.capytaine", &v.capytaine),
+    ]
+    .into_iter()
+    .filter_map(|(k, p)| p.as_ref().map(|p| (k, p)))
+    .collect();
+    let (key, path) = match given[..] {
+        [] => {
+            for (k, set) in [
+                ("drift_method", v.drift_method.is_some()),
+                ("centre_of_gravity_m", v.centre_of_gravity_m.is_some()),
+                ("hydrodb_symmetry", v.hydrodb_symmetry.is_some()),
+                ("wamit_ulen_m", v.wamit_ulen_m.is_some()),
+                ("hydrodb_reference_point_m", v.hydrodb_reference_point_m.is_some()),
+            ] {
+                if set {
+                    bail!(case.key_error(
+                        lc,
+                        &format!("vessel.{k}"),
+                        "applies to a database: give `hydrodb`, `wamit` or `capytaine` too"
+                    ));
+                }
+            }
+            return Ok(None);
+        }
+        [one] => one,
+        _ => bail!(case.key_error(
+            lc,
+            "vessel",
+            format!(
+                "give one database, not {}",
+                given.iter().map(|g| format!("`{}`", g.0)).collect::<Vec<_>>().join(" and ")
+            )
+        )),
+    };
+    let symmetry = v.hydrodb_symmetry;
+    let reference = v.hydrodb_reference_point_m.unwrap_or([0.0; 3]);
+    let mut db = match key {
+        "vessel.hydrodb" => {
+            let file = case.read(lc, key, path)?;
+            at(
+                case,
+                lc,
+                key,
+                HydroDb::from_json(file.text()?, &file.display_name),
+            )?
+        }
+        "vessel.wamit" => {
+            let water = build::water(case, lc)?;
+            let mut read = Vec::new();
+            for kind in WamitFile::ALL {
+                if let Ok(f) = case.read(lc, key, &format!("{path}.{}", kind.extension())) {
+                    read.push((kind, f));
+                }
+            }
+            let mut texts = Vec::new();
+            for (kind, f) in &read {
+                texts.push(WamitText {
+                    kind: *kind,
+                    name: &f.display_name,
+                    text: f.text()?,
+                });
+            }
+            let options = WamitOptions {
+                ulen_m: positive(case, lc, "vessel.wamit_ulen_m", v.wamit_ulen_m.unwrap_or(1.0))?,
+                rho_kg_m3: water.rho_kg_m3,
+                g_m_s2: water.g_m_s2,
+                water_depth_m: match water.depth {
+                    WaterDepth::Finite(h) => Some(h),
+                    _ => None,
+                },
+                reference_point_m: reference,
+                symmetry: symmetry.unwrap_or_default(),
+                ..WamitOptions::default()
+            };
+            at(case, lc, key, read_wamit_texts(&texts, path, &options))?.db
+        }
+        _ => {
+            let file = case.read(lc, key, path)?;
+            let options = CapytaineOptions {
+                rotation_center_m: reference,
+                symmetry: symmetry.unwrap_or_default(),
+            };
+            at(
+                case,
+                lc,
+                key,
+                read_capytaine_netcdf(file.bytes, &file.display_name, &options),
+            )?
+        }
+    };
+    if let Some(s) = symmetry {
+        db.symmetry = s;
+    }
+    Ok(Some(db))
+}
+
+/// The SPM inputs of `db` about G (`[vessel]` `drift_method`, `centre_of_gravity_m`).
+fn hydro_inputs(case: &Case, lc: &LoadCase, db: Option<&HydroDb>) -> Result<Option<SpmHydroInputs>> {
+    let Some(db) = db else { return Ok(None) };
+    let v = lc.spec.vessel.as_ref();
+    let options = HydroDbOptions {
+        centre_of_gravity_m: v.and_then(|v| v.centre_of_gravity_m),
+        drift: DriftQtfOptions {
+            method: v.and_then(|v| v.drift_method.clone()),
+            ..DriftQtfOptions::default()
+        },
+    };
+    Ok(Some(at(case, lc, "vessel", spm_hydro_inputs(db, &options))?))
+}
+
+/// Where the masses and the drift came from, for the summary.
+fn inputs_json(lc: &LoadCase, hydro: Option<&SpmHydroInputs>) -> Value {
+    let drift_file = lc.spec.drift.as_ref().and_then(|d| d.qtf.clone());
+    match hydro {
+        None => json!({
+            "masses": "vessel table",
+            "added_masses": "vessel table",
+            "drift": drift_file.map(|f| format!("drift.qtf {f}")),
+        }),
+        Some(h) => {
+            let r = &h.report;
+            let v = lc.spec.vessel.as_ref();
+            let file = v.and_then(|v| v.hydrodb.clone().or(v.wamit.clone()).or(v.capytaine.clone()));
+            json!({
+                "database": r.database,
+                "database_file": file,
+                "centre_of_gravity_m": r.centre_of_gravity_m,
+                "centre_of_gravity_source": r.centre_of_gravity_source.name(),
+                "masses": if r.mass_from_database { "database mass matrix about G" } else { "vessel table (the database has no mass matrix)" },
+                "added_masses": r.added_mass_description(),
+                "a11_kg": h.a11_kg, "a22_kg": h.a22_kg, "a26_kg_m": h.a26_kg_m, "a66_kg_m2": h.a66_kg_m2,
+                "drift": format!("database mean drift `{}`", r.drift_method),
+                "drift_method": r.drift_method,
+                "drift_mirrored_by_symmetry": r.drift_mirrored_by_symmetry,
+            })
+        }
+    }
+}
+
+/// `[vessel]` mapped to the library's [`VesselParticulars`], and its load
+/// coefficients; a database's masses replace the table's (its M and I66
+/// when it has a mass matrix, a11…a66 always).
+fn particulars(
+    case: &Case,
+    lc: &LoadCase,
+    hydro: Option<&SpmHydroInputs>,
+) -> Result<(VesselParticulars, CoefficientsSpec)> {
     let v = build::vessel(case, lc)?
         .ok_or_else(|| case.key_error(lc, "", "this analysis needs a [vessel] table"))?;
     let need = |x: Option<f64>, key: &str| -> Result<f64> {
         let value = x.ok_or_else(|| case.key_error(lc, "vessel", format!("needs `{key}`")))?;
         positive(case, lc, &format!("vessel.{key}"), value)
     };
-    let mass = need(v.mass_kg, "mass_kg")?;
-    let k66 = need(v.yaw_radius_of_gyration_m, "yaw_radius_of_gyration_m")?;
-    let vessel = SpmVessel {
+    let (mass, k66) = if hydro.is_some_and(|h| h.mass_kg.is_some()) {
+        (0.0, 0.0) // replaced by the database's
+    } else {
+        (
+            need(v.mass_kg, "mass_kg")?,
+            need(v.yaw_radius_of_gyration_m, "yaw_radius_of_gyration_m")?,
+        )
+    };
+    let table = SpmVessel {
         mass_kg: mass,
         yaw_inertia_kg_m2: mass * k66 * k66,
         a11_kg: non_negative(
@@ -90,11 +260,9 @@ fn vessel_and_coefficients(case: &Case, lc: &LoadCase) -> Result<(SpmVessel, f64
         draft_m: need(v.draft_m, "draft_m")?,
         g_forward_of_midship_m: v.lcb_forward_of_midship_m.unwrap_or(0.0),
     };
+    let vessel = hydro.map_or(table, |h| h.apply_to(&table));
     at(case, lc, "vessel", vessel.validate())?;
     let depth = need(v.depth_m, "depth_m")?;
-    let displacement = v
-        .displacement_m3
-        .unwrap_or(0.8 * vessel.length_m * vessel.breadth_m * vessel.draft_m);
     // [vessel.coefficients] of the case wins over the vessel file's.
     let coeffs = lc
         .spec
@@ -103,7 +271,16 @@ fn vessel_and_coefficients(case: &Case, lc: &LoadCase) -> Result<(SpmVessel, f64
         .and_then(|x| x.coefficients.clone())
         .or(v.coefficients.clone())
         .unwrap_or_default();
-    Ok((vessel, depth, displacement, coeffs))
+    let p = VesselParticulars {
+        vessel,
+        depth_m: depth,
+        displacement_m3: v.displacement_m3,
+        superstructure_lateral_wind_area_m2: v.superstructure_lateral_wind_area_m2.unwrap_or(0.0),
+        superstructure_transverse_wind_area_m2: v.superstructure_transverse_wind_area_m2.unwrap_or(0.0),
+        draft_factor_q: coeffs.draft_factor_q,
+        loaded_draft_m: coeffs.loaded_draft_m,
+    };
+    Ok((p, coeffs))
 }
 
 fn angular_table(case: &Case, lc: &LoadCase, key: &str, path: &str) -> Result<AngularCoefficients> {
@@ -147,7 +324,8 @@ fn springs(case: &Case, lc: &LoadCase) -> Result<Vec<LinearSpring>> {
     Ok(out)
 }
 
-fn hawsers(case: &Case, lc: &LoadCase, vessel: &SpmVessel) -> Result<Vec<Hawser>> {
+/// `[[mooring.hawser]]`, each checked on the vessel (errors name its keys).
+fn hawsers(case: &Case, lc: &LoadCase, p: &VesselParticulars) -> Result<Vec<BowHawser>> {
     let mooring = lc.spec.mooring.as_ref();
     let has_springs = mooring
         .and_then(|m| m.spring.as_ref())
@@ -184,40 +362,76 @@ fn hawsers(case: &Case, lc: &LoadCase, vessel: &SpmVessel) -> Result<Vec<Hawser>
                     HawserCurve::new(t.x().to_vec(), t.y().to_vec(), path),
                 )?
             }
-            (None, Some(k)) => {
-                let k = positive(case, lc, &format!("{key}.quadratic_coefficient_n_m2"), k)?;
-                at(case, lc, &key, HawserCurve::quadratic(k, 40.0, 80))?
-            }
+            (None, Some(k)) => at(case, lc, &key, BowHawser::quadratic_curve(k))?,
             _ => bail!(case.key_error(
                 lc,
                 &key,
                 "give either `curve` (a CSV) or `quadratic_coefficient_n_m2`"
             )),
         };
-        let ahead = h.fairlead_forward_of_fp_m.unwrap_or(4.5);
-        if ahead < 0.0 {
-            bail!(case.key_error(
-                lc,
-                &format!("{key}.fairlead_forward_of_fp_m"),
-                format!("is {ahead} m: the fairlead lies inside the hull length; a bow hawser's fairlead is at or ahead of the fore perpendicular")
-            ));
-        }
-        out.push(Hawser {
-            anchor_m: h.mooring_point_m.unwrap_or([0.0, 0.0]),
-            fairlead_m: [vessel.fp_m() + ahead, h.fairlead_y_m.unwrap_or(0.0)],
-            unstretched_length_m: length,
-            curve,
-        });
+        let hawser = BowHawser {
+            fairlead_forward_of_fp_m: h
+                .fairlead_forward_of_fp_m
+                .unwrap_or(DEFAULT_FAIRLEAD_FORWARD_OF_FP_M),
+            fairlead_y_m: h.fairlead_y_m.unwrap_or(0.0),
+            mooring_point_m: h.mooring_point_m.unwrap_or([0.0, 0.0]),
+            ..BowHawser::new(length, curve)
+        };
+        at(case, lc, &key, p.bow_hawser(hawser.clone()))?;
+        out.push(hawser);
     }
     Ok(out)
 }
 
-fn diagonal_qtf(case: &Case, lc: &LoadCase) -> Result<(DiagonalQtf, QtfComposition)> {
-    let spec = lc
-        .spec
-        .drift
-        .as_ref()
-        .ok_or_else(|| case.key_error(lc, "", "waves need a [drift] table with a diagonal `qtf`"))?;
+/// Where the hawsers and springs of `[mooring]` become the model's
+/// mooring elements (the one place a `[mooring]` system plugs in).
+fn mooring_elements(
+    case: &Case,
+    lc: &LoadCase,
+    p: &VesselParticulars,
+    b: &mut SpmModelBuilder,
+) -> Result<()> {
+    b.hawsers = hawsers(case, lc, p)?;
+    b.springs = springs(case, lc)?;
+    Ok(())
+}
+
+/// The diagonal drift QTF and its composition: the vessel's database's
+/// (`[vessel] hydrodb`…) or `[drift] qtf`, not both.
+struct DriftTable {
+    qtf: DiagonalQtf,
+    composition: QtfComposition,
+    hydro: Option<SpmHydroInputs>,
+}
+
+fn drift_table(case: &Case, lc: &LoadCase, db: Option<&HydroDb>) -> Result<DriftTable> {
+    let spec = lc.spec.drift.as_ref();
+    let composition = match spec.map_or(CompositionSpec::MeanFrequency, |s| s.composition) {
+        CompositionSpec::Newman => QtfComposition::Newman,
+        CompositionSpec::MeanFrequency => QtfComposition::MeanFrequency,
+        CompositionSpec::GeometricMean => QtfComposition::GeometricMean,
+    };
+    if let Some(h) = hydro_inputs(case, lc, db)? {
+        if spec.is_some_and(|s| s.qtf.is_some()) {
+            bail!(case.key_error(
+                lc,
+                "drift.qtf",
+                "the vessel's database gives the drift: leave out `qtf` (or the database)"
+            ));
+        }
+        return Ok(DriftTable {
+            qtf: h.drift.qtf.clone(),
+            composition,
+            hydro: Some(h),
+        });
+    }
+    let spec = spec.ok_or_else(|| {
+        case.key_error(
+            lc,
+            "",
+            "waves need a [drift] table with a diagonal `qtf`, or a database in [vessel] (`hydrodb`, `wamit`, `capytaine`)",
+        )
+    })?;
     let path = spec
         .qtf
         .as_ref()
@@ -229,33 +443,39 @@ fn diagonal_qtf(case: &Case, lc: &LoadCase) -> Result<(DiagonalQtf, QtfCompositi
         "drift.qtf",
         DiagonalQtf::from_csv_str(file.text()?, &file.display_name, QtfCsvOptions::default()),
     )?;
-    let composition = match spec.composition {
-        CompositionSpec::Newman => QtfComposition::Newman,
-        CompositionSpec::MeanFrequency => QtfComposition::MeanFrequency,
-        CompositionSpec::GeometricMean => QtfComposition::GeometricMean,
-    };
-    Ok((qtf, composition))
+    Ok(DriftTable {
+        qtf,
+        composition,
+        hydro: None,
+    })
 }
 
-/// The model of a load case; `waves` says how the drift enters.
-fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
-    let (vessel, depth, displacement, co) = vessel_and_coefficients(case, lc)?;
-    let water = build::water(case, lc)?;
-    let ck = "vessel.coefficients";
-    let loaded = co.loaded_draft_m.map(|t| (vessel.draft_m - 0.4 * t) / (0.6 * t));
-    let q = co.draft_factor_q.or(loaded).unwrap_or(1.0);
-    if let moorsim_core::WaterDepth::Finite(h) = water.depth
-        && h <= vessel.draft_m
-    {
-        bail!(case.key_error(
+/// At most this fraction of the wave spectrum's energy may lie outside the
+/// database's drift frequencies.
+const MAX_SPECTRUM_ENERGY_OUTSIDE: f64 = 0.10;
+
+/// A database's drift must cover the wave spectrum (the error says how much energy lies outside).
+fn check_coverage(case: &Case, lc: &LoadCase, drift: &DriftTable) -> Result<()> {
+    if let Some(h) = &drift.hydro {
+        let waves = build::waves_spec(case, lc, "the drift loads")?;
+        let spectrum = build::spectrum(case, lc, waves)?;
+        at(
+            case,
             lc,
-            "environment.water_depth_m",
-            format!(
-                "the water depth ({h} m) must be greater than the draft ({} m)",
-                vessel.draft_m
-            )
-        ));
+            "environment.waves",
+            h.spectrum_coverage(&spectrum, MAX_SPECTRUM_ENERGY_OUTSIDE),
+        )?;
     }
+    Ok(())
+}
+
+fn current_options(
+    case: &Case,
+    lc: &LoadCase,
+    co: &CoefficientsSpec,
+    rho_kg_m3: f64,
+) -> Result<Option<CurrentOptions>> {
+    let ck = "vessel.coefficients";
     let current_speed = lc
         .spec
         .environment
@@ -263,55 +483,98 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
         .as_ref()
         .map(|c| build::current_speed_m_s(case, lc, c.speed_m_s))
         .transpose()?;
-    let current = match &lc.spec.environment.current {
-        Some(c) if current_speed > Some(0.0) => {
-            let speed = c.speed_m_s;
-            let coefficients = match &co.current_table {
-                Some(p) => {
-                    CurrentCoefficients::Table(angular_table(case, lc, &format!("{ck}.current_table"), p)?)
-                }
-                None => CurrentCoefficients::Generic(GenericTankerCurrent {
-                    draft_over_length: vessel.draft_m / vessel.length_m,
-                    breadth_over_draft: vessel.breadth_m / vessel.draft_m,
-                    block_coefficient: displacement / (vessel.length_m * vessel.breadth_m * vessel.draft_m),
-                    cross_flow_coefficient: co.cross_flow_coefficient.unwrap_or_else(|| {
-                        hoerner_cross_flow_coefficient(vessel.breadth_m / (2.0 * vessel.draft_m))
-                    }),
-                    cross_flow_centre_over_length: -vessel.g_forward_of_midship_m / vessel.length_m,
-                    c1_following: co.c1_following.unwrap_or(0.038),
-                    c1_head: co.c1_head.unwrap_or(0.032),
-                }),
-            };
-            Some(CurrentLoad {
-                speed_m_s: speed,
-                direction_rad: c.direction_deg.to_radians(),
-                coefficients,
-                surge_factor: positive(
-                    case,
-                    lc,
-                    &format!("{ck}.current_surge_factor"),
-                    co.current_surge_factor.unwrap_or(1.0),
-                )?,
-                model: match co.current_model.unwrap_or(CurrentModelSpec::Wichers1988) {
-                    CurrentModelSpec::Wichers1988 => CurrentModel::Wichers1988,
-                    CurrentModelSpec::RelativeCurrent => CurrentModel::RelativeCurrent,
-                    CurrentModelSpec::Wichers1979 => CurrentModel::Strips(StripCurrentModel::Wichers1979),
-                    CurrentModelSpec::MolinBureau1980 => {
-                        CurrentModel::Strips(StripCurrentModel::MolinBureau1980)
-                    }
-                    CurrentModelSpec::Obokata1983 => CurrentModel::Strips(StripCurrentModel::Obokata1983),
-                },
-                rho_kg_m3: water.rho_kg_m3,
-                length_m: vessel.length_m,
-                draft_m: vessel.draft_m,
-                munk_mass_kg: vessel.a22_kg - vessel.a11_kg,
-                draft_factor_q: q,
-                hull_ends_from_g_m: [vessel.ap_m(), vessel.fp_m()],
-            })
-        }
-        _ => None,
+    let Some(c) = lc
+        .spec
+        .environment
+        .current
+        .as_ref()
+        .filter(|_| current_speed > Some(0.0))
+    else {
+        return Ok(None);
     };
-    let v = build::vessel(case, lc)?.unwrap_or_default();
+    let coefficients = match &co.current_table {
+        Some(p) => Some(CurrentCoefficients::Table(angular_table(
+            case,
+            lc,
+            &format!("{ck}.current_table"),
+            p,
+        )?)),
+        None => None,
+    };
+    Ok(Some(CurrentOptions {
+        speed_m_s: c.speed_m_s,
+        direction_rad: c.direction_deg.to_radians(),
+        coefficients,
+        generic: GenericCurrentOptions {
+            cross_flow_coefficient: co.cross_flow_coefficient,
+            c1_following: co.c1_following,
+            c1_head: co.c1_head,
+        },
+        surge_factor: positive(
+            case,
+            lc,
+            &format!("{ck}.current_surge_factor"),
+            co.current_surge_factor.unwrap_or(DEFAULT_CURRENT_SURGE_FACTOR),
+        )?,
+        model: match co.current_model.unwrap_or(CurrentModelSpec::Wichers1988) {
+            CurrentModelSpec::Wichers1988 => CurrentModel::Wichers1988,
+            CurrentModelSpec::RelativeCurrent => CurrentModel::RelativeCurrent,
+            CurrentModelSpec::Wichers1979 => CurrentModel::Strips(StripCurrentModel::Wichers1979),
+            CurrentModelSpec::MolinBureau1980 => CurrentModel::Strips(StripCurrentModel::MolinBureau1980),
+            CurrentModelSpec::Obokata1983 => CurrentModel::Strips(StripCurrentModel::Obokata1983),
+        },
+        rho_kg_m3,
+    }))
+}
+
+fn gust_record(case: &Case, lc: &LoadCase, g: &GustSpec, speed: f64) -> Result<GustRecord> {
+    let gk = "environment.wind.gust";
+    let spectrum = match g.spectrum {
+        GustKind::Npd => GustSpectrum::Npd {
+            height_m: g.height_m.unwrap_or(10.0),
+        },
+        GustKind::Api => GustSpectrum::Api {
+            peak_frequency_hz: g.peak_frequency_hz.unwrap_or(0.025),
+            turbulence_intensity: g.turbulence_intensity.unwrap_or(0.1),
+        },
+        GustKind::Davenport => GustSpectrum::Davenport {
+            surface_drag: g.surface_drag.unwrap_or(0.002),
+        },
+        GustKind::Harris => GustSpectrum::Harris {
+            surface_drag: g.surface_drag.unwrap_or(0.002),
+        },
+    };
+    let density = GustDensity {
+        spectrum,
+        mean_speed_m_s: speed,
+    };
+    let duration = lc
+        .spec
+        .analysis
+        .simulate
+        .as_ref()
+        .map_or(3600.0, |s| s.duration_s.max(1.0));
+    at(
+        case,
+        lc,
+        gk,
+        GustRecord::synthesise(
+            &density,
+            duration,
+            g.components.unwrap_or(200),
+            g.seed.unwrap_or(1),
+            0.5,
+        ),
+    )
+}
+
+fn wind_options(
+    case: &Case,
+    lc: &LoadCase,
+    p: &VesselParticulars,
+    co: &CoefficientsSpec,
+) -> Result<Option<WindOptions>> {
+    let ck = "vessel.coefficients";
     let wind_speed = lc
         .spec
         .environment
@@ -329,92 +592,56 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
             )
         })
         .transpose()?;
-    let wind = match &lc.spec.environment.wind {
-        Some(w) if wind_speed > Some(0.0) => {
-            let wk = "environment.wind";
-            let speed = w.speed_m_s;
-            let freeboard = (depth - vessel.draft_m).max(0.0);
-            let als = v.superstructure_lateral_wind_area_m2.unwrap_or(0.0);
-            let ats = v.superstructure_transverse_wind_area_m2.unwrap_or(0.0);
-            let at_m2 = ats + freeboard * vessel.breadth_m;
-            let al_m2 = als + freeboard * vessel.length_m;
-            at(case, lc, "vessel", check_areas(at_m2, al_m2))?;
-            let xs = co
-                .superstructure_centroid_forward_of_midship_m
-                .unwrap_or(-0.425 * vessel.length_m);
-            let coefficients = match &co.wind_table {
-                Some(p) => WindCoefficients::Table(angular_table(case, lc, &format!("{ck}.wind_table"), p)?),
-                None => WindCoefficients::Blendermann(Blendermann::tanker(
-                    q.clamp(0.0, 1.0),
-                    als * xs / al_m2 / vessel.length_m,
-                )),
-            };
-            let gust = match &w.gust {
-                None => None,
-                Some(g) => {
-                    let gk = format!("{wk}.gust");
-                    let spectrum = match g.spectrum {
-                        GustKind::Npd => GustSpectrum::Npd {
-                            height_m: g.height_m.unwrap_or(10.0),
-                        },
-                        GustKind::Api => GustSpectrum::Api {
-                            peak_frequency_hz: g.peak_frequency_hz.unwrap_or(0.025),
-                            turbulence_intensity: g.turbulence_intensity.unwrap_or(0.1),
-                        },
-                        GustKind::Davenport => GustSpectrum::Davenport {
-                            surface_drag: g.surface_drag.unwrap_or(0.002),
-                        },
-                        GustKind::Harris => GustSpectrum::Harris {
-                            surface_drag: g.surface_drag.unwrap_or(0.002),
-                        },
-                    };
-                    let density = GustDensity {
-                        spectrum,
-                        mean_speed_m_s: speed,
-                    };
-                    let duration = lc
-                        .spec
-                        .analysis
-                        .simulate
-                        .as_ref()
-                        .map_or(3600.0, |s| s.duration_s.max(1.0));
-                    Some(at(
-                        case,
-                        lc,
-                        &gk,
-                        GustRecord::synthesise(
-                            &density,
-                            duration,
-                            g.components.unwrap_or(200),
-                            g.seed.unwrap_or(1),
-                            0.5,
-                        ),
-                    )?)
-                }
-            };
-            Some(WindLoad {
-                speed_m_s: speed,
-                direction_rad: w.direction_deg.unwrap_or(180.0).to_radians(),
-                rho_air_kg_m3: build::in_range(
-                    case,
-                    lc,
-                    &format!("{wk}.rho_air_kg_m3"),
-                    w.rho_air_kg_m3.unwrap_or(1.225),
-                    0.5,
-                    2.0,
-                    "kg/m³: air is about 1.225",
-                )?,
-                frontal_area_m2: at_m2,
-                lateral_area_m2: al_m2,
-                length_m: vessel.length_m,
-                g_forward_of_midship_m: vessel.g_forward_of_midship_m,
-                coefficients,
-                gust,
-            })
-        }
-        _ => None,
+    let Some(w) = lc
+        .spec
+        .environment
+        .wind
+        .as_ref()
+        .filter(|_| wind_speed > Some(0.0))
+    else {
+        return Ok(None);
     };
-    let cross_flow = match (&co.cross_flow, co.cross_flow_preset.as_deref()) {
+    at(case, lc, "vessel", p.wind_areas_m2())?;
+    let coefficients = match &co.wind_table {
+        Some(t) => Some(WindCoefficients::Table(angular_table(
+            case,
+            lc,
+            &format!("{ck}.wind_table"),
+            t,
+        )?)),
+        None => None,
+    };
+    let gust = match &w.gust {
+        None => None,
+        Some(g) => Some(gust_record(case, lc, g, w.speed_m_s)?),
+    };
+    Ok(Some(WindOptions {
+        speed_m_s: w.speed_m_s,
+        direction_rad: w.direction_deg.unwrap_or(180.0).to_radians(),
+        rho_air_kg_m3: build::in_range(
+            case,
+            lc,
+            "environment.wind.rho_air_kg_m3",
+            w.rho_air_kg_m3.unwrap_or(DEFAULT_RHO_AIR_KG_M3),
+            0.5,
+            2.0,
+            "kg/m³: air is about 1.225",
+        )?,
+        coefficients,
+        superstructure_centroid_forward_of_midship_m: co.superstructure_centroid_forward_of_midship_m,
+        gust,
+    }))
+}
+
+fn cross_flow(
+    case: &Case,
+    lc: &LoadCase,
+    vessel: &SpmVessel,
+    co: &CoefficientsSpec,
+    rho_kg_m3: f64,
+) -> Result<Option<CrossFlowDrag>> {
+    let ck = "vessel.coefficients";
+    Ok(match (&co.cross_flow, co.cross_flow_preset.as_deref()) {
         (Some(list), None) => {
             let ranges: Vec<(f64, f64, f64)> = list
                 .iter()
@@ -429,7 +656,7 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
                     vessel.fp_m(),
                     &ranges,
                     vessel.draft_m,
-                    water.rho_kg_m3,
+                    rho_kg_m3,
                 ),
             )?)
         }
@@ -437,7 +664,7 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
             case,
             lc,
             &format!("{ck}.cross_flow_preset"),
-            CrossFlowDrag::wichers_loaded(vessel.ap_m(), vessel.fp_m(), vessel.draft_m, water.rho_kg_m3),
+            CrossFlowDrag::wichers_loaded(vessel.ap_m(), vessel.fp_m(), vessel.draft_m, rho_kg_m3),
         )?),
         (None, Some(other)) => bail!(case.key_error(
             lc,
@@ -448,11 +675,15 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
             bail!(case.key_error(lc, ck, "give `cross_flow` or `cross_flow_preset`, not both"))
         }
         (None, None) => None,
-    };
-    let (drift, drift_damping) = match waves {
+    })
+}
+
+/// The drift loads of `waves` and the surge drift damping.
+fn drift_loads(case: &Case, lc: &LoadCase, waves: &Waves, db: Option<&HydroDb>) -> Result<(DriftLoads, f64)> {
+    Ok(match waves {
         Waves::None => (DriftLoads::None, 0.0),
         Waves::Regular(r, key) => {
-            let (qtf, _) = diagonal_qtf(case, lc)?;
+            let qtf = drift_table(case, lc, db)?.qtf;
             let h = positive(case, lc, &format!("{key}.height_m"), r.height_m)?;
             let t = positive(case, lc, &format!("{key}.period_s"), r.period_s)?;
             let d = at(
@@ -476,30 +707,56 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
                 )?,
             )
         }
-        Waves::IrregularMean => (DriftLoads::MeanOf(Box::new(mean_drift(case, lc)?)), 0.0),
+        Waves::IrregularMean => (DriftLoads::MeanOf(Box::new(mean_drift(case, lc, db)?)), 0.0),
+    })
+}
+
+/// The model of a load case; `waves` says how the drift enters, `db` is
+/// the vessel's hydrodynamic database (masses, added masses and drift), if
+/// any ([`vessel_hydrodb`], or one computed in the same case).
+pub(crate) fn build_model(
+    case: &Case,
+    lc: &LoadCase,
+    waves: &Waves,
+    db: Option<&HydroDb>,
+) -> Result<SpmModel> {
+    let hydro = hydro_inputs(case, lc, db)?;
+    let (p, co) = particulars(case, lc, hydro.as_ref())?;
+    let vessel = p.vessel;
+    let water = build::water(case, lc)?;
+    let ck = "vessel.coefficients";
+    if let moorsim_core::WaterDepth::Finite(h) = water.depth
+        && h <= vessel.draft_m
+    {
+        bail!(case.key_error(
+            lc,
+            "environment.water_depth_m",
+            format!(
+                "the water depth ({h} m) must be greater than the draft ({} m)",
+                vessel.draft_m
+            )
+        ));
+    }
+    let mut b = SpmModelBuilder::new(p);
+    b.current = current_options(case, lc, &co, water.rho_kg_m3)?;
+    if let Some(c) = &b.current {
+        at(case, lc, ck, p.current_load(c))?;
+    }
+    b.wind = wind_options(case, lc, &p, &co)?;
+    let cross_flow = cross_flow(case, lc, &vessel, &co, water.rho_kg_m3)?;
+    (b.drift, b.surge_drift_damping_n_s_m) = drift_loads(case, lc, waves, db)?;
+    b.still_water = StillWaterDamping {
+        surge_linear_n_s_m: non_negative(
+            case,
+            lc,
+            &format!("{ck}.surge_damping_n_s_m"),
+            co.surge_damping_n_s_m.unwrap_or(0.0),
+        )?,
+        surge_quadratic_n_s2_m2: 0.0,
+        cross_flow,
     };
-    let model = SpmModel {
-        vessel,
-        current,
-        wind,
-        drift,
-        surge_drift_damping_n_s_m: drift_damping,
-        still_water: StillWaterDamping {
-            surge_linear_n_s_m: non_negative(
-                case,
-                lc,
-                &format!("{ck}.surge_damping_n_s_m"),
-                co.surge_damping_n_s_m.unwrap_or(0.0),
-            )?,
-            surge_quadratic_n_s2_m2: 0.0,
-            cross_flow,
-        },
-        hawsers: hawsers(case, lc, &vessel)?,
-        springs: springs(case, lc)?,
-        elements: Vec::new(),
-    };
-    at(case, lc, "mooring", model.validate())?;
-    Ok(model)
+    mooring_elements(case, lc, &p, &mut b)?;
+    at(case, lc, "mooring", b.build())
 }
 
 /// The seeded sea of `[environment.waves]` (repeat period = the simulated
@@ -528,13 +785,19 @@ fn sea(case: &Case, lc: &LoadCase) -> Result<(SynthesisedSea, f64)> {
 }
 
 /// The mean drift of `[environment.waves]` (equilibrium, stability).
-fn mean_drift(case: &Case, lc: &LoadCase) -> Result<MeanDrift> {
-    let (qtf, _) = diagonal_qtf(case, lc)?;
+fn mean_drift(case: &Case, lc: &LoadCase, db: Option<&HydroDb>) -> Result<MeanDrift> {
+    let drift = drift_table(case, lc, db)?;
+    check_coverage(case, lc, &drift)?;
     let (sea, _) = sea(case, lc)?;
     let dir = build::waves_spec(case, lc, "the drift loads")?
         .direction_deg
         .to_radians();
-    at(case, lc, "drift", MeanDrift::new(&qtf, sea.components(), dir))
+    at(
+        case,
+        lc,
+        "drift",
+        MeanDrift::new(&drift.qtf, sea.components(), dir),
+    )
 }
 
 fn waves_for<'a>(lc: &'a LoadCase, regular: Option<&'a RegularWaveSpec>, key: &'a str) -> Waves<'a> {
@@ -572,14 +835,23 @@ fn equilibrium_json(eq: &Equilibrium, st: &StabilityResult) -> Value {
 pub fn equilibrium(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
     let spec = lc.spec.analysis.equilibrium.clone().unwrap_or_default();
     let key = "analysis.equilibrium.regular_wave";
-    let model = build_model(case, lc, &waves_for(lc, spec.regular_wave.as_ref(), key))?;
+    let db = vessel_hydrodb(case, lc)?;
+    let model = build_model(
+        case,
+        lc,
+        &waves_for(lc, spec.regular_wave.as_ref(), key),
+        db.as_ref(),
+    )?;
     let eqs = equilibria(case, lc, &model, spec.scan_points.unwrap_or(360))?;
     let mut solutions = Vec::new();
     for eq in &eqs {
         let st = at(case, lc, "analysis.equilibrium", linear_stability(&model, eq))?;
         solutions.push(equilibrium_json(eq, &st));
     }
-    let out = json!({ "solutions": solutions });
+    let out = json!({
+        "solutions": solutions,
+        "vessel_inputs": inputs_json(lc, hydro_inputs(case, lc, db.as_ref())?.as_ref()),
+    });
     write_json(&dir.join("equilibrium.json"), &out)?;
     Ok(out)
 }
@@ -599,7 +871,13 @@ fn principal(
 pub fn stability(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
     let spec = lc.spec.analysis.stability.clone().unwrap_or_default();
     let key = "analysis.stability.regular_wave";
-    let model = build_model(case, lc, &waves_for(lc, spec.regular_wave.as_ref(), key))?;
+    let db = vessel_hydrodb(case, lc)?;
+    let model = build_model(
+        case,
+        lc,
+        &waves_for(lc, spec.regular_wave.as_ref(), key),
+        db.as_ref(),
+    )?;
     let (eq, st) = principal(case, lc, &model, spec.scan_points.unwrap_or(360))?;
     let out = json!({
         "stable": st.stable(),
@@ -610,6 +888,7 @@ pub fn stability(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         "routh_stable": st.routh_stable,
         "characteristic_polynomial": st.characteristic,
         "equilibrium": equilibrium_json(&eq, &st),
+        "vessel_inputs": inputs_json(lc, hydro_inputs(case, lc, db.as_ref())?.as_ref()),
     });
     write_json(&dir.join("stability.json"), &out)?;
     Ok(out)
@@ -662,7 +941,8 @@ pub fn simulate(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         .equilibrium
         .as_ref()
         .and_then(|e| e.regular_wave.as_ref()));
-    let mut model = build_model(case, lc, &waves_for(lc, regular, &rkey))?;
+    let db = vessel_hydrodb(case, lc)?;
+    let mut model = build_model(case, lc, &waves_for(lc, regular, &rkey), db.as_ref())?;
     // The equilibrium (with the mean drift) and the wind + current verdict.
     let (eq, _) = principal(case, lc, &model, 360)?;
     let mut drift_used = "none";
@@ -706,7 +986,9 @@ pub fn simulate(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
             )?
             .to_radians(),
         };
-        let (qtf, composition) = diagonal_qtf(case, lc)?;
+        let drift = drift_table(case, lc, db.as_ref())?;
+        check_coverage(case, lc, &drift)?;
+        let (qtf, composition) = (drift.qtf, drift.composition);
         let (sea, _) = sea(case, lc)?;
         let water = build::water(case, lc)?;
         let drift = IrregularDrift::about_equilibrium(
@@ -862,6 +1144,7 @@ pub fn simulate(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         "static_hawser_tension_n": eq.lines.iter().fold(0.0, |sum, l| sum + l.tension_n),
         "equilibrium_heading_deg": eq.heading_rad.to_degrees(),
         "integrator_steps": rec.steps,
+        "vessel_inputs": inputs_json(lc, hydro_inputs(case, lc, db.as_ref())?.as_ref()),
     }))
 }
 
@@ -1046,7 +1329,8 @@ pub fn stability_map(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
                 None => bail!(case.key_error(lc, "vessel", "loading_conditions needs a [vessel] file")),
             }
         }
-        let base = build_model(case, &this, &waves_for(&this, None, key))?;
+        let db = vessel_hydrodb(case, &this)?;
+        let base = build_model(case, &this, &waves_for(&this, None, key), db.as_ref())?;
         for a in [x_axis, y_axis] {
             if let Some((k, msg)) = a.missing(&base) {
                 bail!(case.key_error(lc, k, msg));

@@ -75,6 +75,29 @@ pub struct VesselParticularsPartial {
     pub added_mass_water_depth_m: Option<f64>,
     /// Current and wind load coefficients, cross-flow drag (3-DOF model).
     pub coefficients: Option<CoefficientsSpec>,
+    /// `[vessel]` only: a hydrodynamic database (moorsim `hydrodb.json`)
+    /// giving M, I66, a11…a66 and the drift QTF; one of `hydrodb`, `wamit`,
+    /// `capytaine`.
+    pub hydrodb: Option<String>,
+    /// `[vessel]` only: a WAMIT output set `prefix` (`prefix.1`, `.3`, `.8`, …).
+    pub wamit: Option<String>,
+    /// `[vessel]` only: a Capytaine NetCDF dataset.
+    pub capytaine: Option<String>,
+    /// `[vessel]` only: the database's mean-drift method (`far_field`,
+    /// `near_field`, `control_surface`, …); default the first present of
+    /// far field, control surface, near field, strip, Morison viscous.
+    pub drift_method: Option<String>,
+    /// `[vessel]` only: G in the database's axes, m; default from its mass
+    /// matrix, else its reference point.
+    pub centre_of_gravity_m: Option<[f64; 3]>,
+    /// `[vessel]` only: the body's symmetry for `wamit`/`capytaine` imports
+    /// (`port_starboard`, `doubly` or `undeclared`, the default).
+    pub hydrodb_symmetry: Option<moorsim_hydro::BodySymmetry>,
+    /// `[vessel]` only: ULEN of a `wamit` set, m (default 1).
+    pub wamit_ulen_m: Option<f64>,
+    /// `[vessel]` only: a `wamit` set's body origin in moorsim's body axes,
+    /// or a `capytaine` dataset's rotation centre, m (default [0, 0, 0]).
+    pub hydrodb_reference_point_m: Option<[f64; 3]>,
 }
 
 /// A vessel file: loading conditions by name.

@@ -76,12 +76,25 @@ fn reduce(root: &mut toml::Table) {
     let Some(toml::Value::Table(analysis)) = root.get_mut("analysis") else {
         return;
     };
+    // A panel method that feeds the case's single point mooring analyses
+    // (spm-tanker-from-hull) keeps what they read: far-field drift over the
+    // spectrum's band (every fourth frequency).
+    let feeds_spm = ["equilibrium", "stability", "simulate", "stability_map"]
+        .iter()
+        .any(|k| analysis.contains_key(*k));
     for (name, table) in analysis.iter_mut() {
         let toml::Value::Table(t) = table else { continue };
         match name.as_str() {
             "surge_time" => {
                 cap_float(t, "duration_s", 1800.0);
                 cap_float(t, "transient_s", 300.0);
+            }
+            "bem" if feeds_spm => {
+                if let Some(toml::Value::Array(w)) = t.get_mut("omega_rad_s") {
+                    *w = w.iter().step_by(4).cloned().collect();
+                }
+                t.insert("drift".into(), toml::Value::Array(vec!["far_field".into()]));
+                t.insert("limits".into(), toml::Value::Boolean(false));
             }
             "bem" => {
                 match t.get_mut("omega_rad_s") {

@@ -98,6 +98,26 @@ impl Session {
     }
 }
 
+/// The database the SPM analyses of `load_case` read: the one `[vessel]`
+/// names (`hydrodb`, `wamit`, `capytaine`), or the one a solver of this load
+/// case computed (`computed`); not both.
+pub(crate) fn database(
+    case: &Case,
+    load_case: &LoadCase,
+    computed: Option<&HydroDb>,
+) -> Result<Option<HydroDb>> {
+    match (computed, spm::vessel_hydrodb(case, load_case)?) {
+        (Some(_), Some(_)) => Err(case.key_error(
+            load_case,
+            "vessel",
+            "the case computes its hydrodynamic database ([analysis.bem]): leave out `hydrodb`, `wamit` and \
+             `capytaine`, or the [analysis.bem] table",
+        )),
+        (Some(db), None) => Ok(Some(db.clone())),
+        (None, db) => Ok(db),
+    }
+}
+
 /// Run one analysis of one load case, writing its files into `dir`;
 /// returns its `summary.json` object. A solver's database is kept in
 /// `session` for the analyses of the same load case that follow it
@@ -109,15 +129,15 @@ pub fn run(
     dir: &Path,
     session: &mut Session,
 ) -> Result<Value> {
-    let _db = session.database(load_case);
+    let computed = session.database(load_case);
     match kind {
         AnalysisKind::SurgeSpectral => surge_spectral::run(case, load_case, dir),
         AnalysisKind::SurgeTime => surge_time::run(case, load_case, dir),
         AnalysisKind::Decay => decay::run(case, load_case, dir),
-        AnalysisKind::Equilibrium => spm::equilibrium(case, load_case, dir),
-        AnalysisKind::Stability => spm::stability(case, load_case, dir),
-        AnalysisKind::Simulate => spm::simulate(case, load_case, dir),
-        AnalysisKind::StabilityMap => spm::stability_map(case, load_case, dir),
+        AnalysisKind::Equilibrium => spm::equilibrium(case, load_case, dir, computed),
+        AnalysisKind::Stability => spm::stability(case, load_case, dir, computed),
+        AnalysisKind::Simulate => spm::simulate(case, load_case, dir, computed),
+        AnalysisKind::StabilityMap => spm::stability_map(case, load_case, dir, computed),
         AnalysisKind::Bem => {
             let (summary, db) = bem::run(case, load_case, dir, session.cache_dir.as_deref())?;
             session.databases.insert(load_case.name.clone(), db);

@@ -194,7 +194,9 @@ fn inputs_json(lc: &LoadCase, hydro: Option<&SpmHydroInputs>) -> Value {
         Some(h) => {
             let r = &h.report;
             let v = lc.spec.vessel.as_ref();
-            let file = v.and_then(|v| v.hydrodb.clone().or(v.wamit.clone()).or(v.capytaine.clone()));
+            let file = v
+                .and_then(|v| v.hydrodb.clone().or(v.wamit.clone()).or(v.capytaine.clone()))
+                .or_else(|| Some("computed in this case ([analysis.bem])".to_string()));
             json!({
                 "database": r.database,
                 "database_file": file,
@@ -832,10 +834,10 @@ fn equilibrium_json(eq: &Equilibrium, st: &StabilityResult) -> Value {
     })
 }
 
-pub fn equilibrium(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
+pub fn equilibrium(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -> Result<Value> {
     let spec = lc.spec.analysis.equilibrium.clone().unwrap_or_default();
     let key = "analysis.equilibrium.regular_wave";
-    let db = vessel_hydrodb(case, lc)?;
+    let db = super::database(case, lc, computed)?;
     let model = build_model(
         case,
         lc,
@@ -868,10 +870,10 @@ fn principal(
     Ok((eq, st))
 }
 
-pub fn stability(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
+pub fn stability(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -> Result<Value> {
     let spec = lc.spec.analysis.stability.clone().unwrap_or_default();
     let key = "analysis.stability.regular_wave";
-    let db = vessel_hydrodb(case, lc)?;
+    let db = super::database(case, lc, computed)?;
     let model = build_model(
         case,
         lc,
@@ -898,7 +900,7 @@ fn stats_json(s: &SignalStats, scale: f64) -> Value {
     json!({ "mean": s.mean * scale, "sigma": s.sigma * scale, "max": s.max * scale, "min": s.min * scale, "significant": s.significant * scale })
 }
 
-pub fn simulate(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
+pub fn simulate(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -> Result<Value> {
     let spec = lc
         .spec
         .analysis
@@ -941,7 +943,7 @@ pub fn simulate(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         .equilibrium
         .as_ref()
         .and_then(|e| e.regular_wave.as_ref()));
-    let db = vessel_hydrodb(case, lc)?;
+    let db = super::database(case, lc, computed)?;
     let mut model = build_model(case, lc, &waves_for(lc, regular, &rkey), db.as_ref())?;
     // The equilibrium (with the mean drift) and the wind + current verdict.
     let (eq, _) = principal(case, lc, &model, 360)?;
@@ -1276,7 +1278,7 @@ fn class_code(p: &moorsim_sim::stability_map::MapPoint) -> i64 {
     }
 }
 
-pub fn stability_map(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
+pub fn stability_map(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -> Result<Value> {
     let spec = lc
         .spec
         .analysis
@@ -1329,7 +1331,7 @@ pub fn stability_map(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
                 None => bail!(case.key_error(lc, "vessel", "loading_conditions needs a [vessel] file")),
             }
         }
-        let db = vessel_hydrodb(case, &this)?;
+        let db = super::database(case, &this, computed)?;
         let base = build_model(case, &this, &waves_for(&this, None, key), db.as_ref())?;
         for a in [x_axis, y_axis] {
             if let Some((k, msg)) = a.missing(&base) {

@@ -7,6 +7,7 @@ use anyhow::{Context, Result, bail};
 use serde_json::{Map, Value, json};
 
 use crate::analyses;
+use crate::cache;
 use crate::case::{Case, FileSource, read_regular_file, utf8};
 
 /// The largest case file read (a case is a few kB of TOML).
@@ -98,11 +99,12 @@ pub fn run_case(case: &Case, out_path: &Path, protect: &[&Path]) -> Result<Value
         .map(|lc| (lc.name.clone(), Map::new()))
         .collect();
     let mut timings: Vec<(String, Map<String, Value>)> = load_cases.clone();
+    let mut session = analyses::Session::new(cache::dir_for(out_path));
     for (lc, analysis) in jobs {
         progress.message(format!("{} / {}", lc.name, analysis.name()));
         let dir = out.subdir(&lc.name)?;
         let started = Instant::now();
-        let result = analyses::run(analysis, case, lc, &dir).map_err(|e| {
+        let result = analyses::run(analysis, case, lc, &dir, &mut session).map_err(|e| {
             // Every error names the case file: located errors already do,
             // the rest (a file that could not be written, say) get the case.
             if format!("{e:#}").starts_with(&case.display_name) {
@@ -202,9 +204,12 @@ fn first_non_finite(value: &Value, path: &str) -> Option<String> {
                 .filter(|(k, v)| {
                     // `hawser_*` results are null when the mooring has no
                     // hawser, `*_period_s` when the record has no oscillation.
+                    // `vessel_inputs.drift` is null when the case has no
+                    // drift (no waves: neither a QTF table nor a database).
                     let absent = ABSENT_MAY_BE_NULL.contains(&k.as_str())
                         || k.starts_with("hawser_")
-                        || k.ends_with("_period_s");
+                        || k.ends_with("_period_s")
+                        || (k.as_str() == "drift" && path.ends_with(".vessel_inputs"));
                     !(v.is_null() && absent)
                 })
                 .find_map(|(k, v)| {
@@ -279,6 +284,10 @@ mod tests {
             first_non_finite(&drift, "a").as_deref(),
             Some("a.drift_far_field[0][0][0]")
         );
+        let no_drift = json!({"vessel_inputs": {"drift": null, "masses": "vessel table"}});
+        assert_eq!(first_non_finite(&no_drift, "a"), None);
+        let other_drift = json!({"drift": null});
+        assert_eq!(first_non_finite(&other_drift, "a").as_deref(), Some("a.drift"));
         let inside = json!({"time_domain": {"sigma_m": null}});
         assert_eq!(
             first_non_finite(&inside, "a").as_deref(),

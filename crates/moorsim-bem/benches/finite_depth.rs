@@ -3,11 +3,16 @@
 //! finite-depth mean drift on one frequency (fixed bottom-mounted cylinder
 //! a = 1 m, h = 3 m, 32 × 10 panels, both symmetry planes, ka = 1).
 //!
+//! The finite-depth wave-part table (`green::finite_table`, issue 14): its
+//! construction for one frequency, and 1000 evaluations (value + 3
+//! derivatives) against the direct integral it replaces.
+//!
 //! `cargo bench -p moorsim-bem --bench finite_depth`
 
 use moorsim_bem::BemBody;
 use moorsim_bem::analysis::{AnalysisSpec, limit_added_mass, solve_frequency};
-use moorsim_bem::green::finite::{DepthLimit, limit_part};
+use moorsim_bem::green::finite::{DepthLimit, limit_part, wave_part};
+use moorsim_bem::green::finite_table::FiniteDepthTable;
 use moorsim_bem::solver::{FreeSurface, SolverSettings};
 use moorsim_core::{Water, WaterDepth};
 use moorsim_mesh::generators::vertical_cylinder;
@@ -118,4 +123,52 @@ fn frequency_cylinder_320_panels_with_drift(bencher: divan::Bencher) {
     let (b, s) = (cylinder(), spec(true));
     let omega = s.omega_rad_s[0];
     bencher.bench(|| solve_frequency(&b, &s, omega).expect("solve"));
+}
+
+/// The cylinder case of issue 14 (h = 50 m) at ω = 0.8 rad/s: K = ω²/g.
+const TABLE_K: f64 = 0.64 / 9.81;
+const TABLE_H: f64 = 50.0;
+
+/// 1000 (R, z, ζ) points spread over R < 2h and the depth.
+fn table_points() -> Vec<(f64, f64, f64)> {
+    (0..1000)
+        .map(|i| {
+            let t = i as f64 / 1000.0;
+            let r = 1.99 * TABLE_H * ((7.0 * t) % 1.0);
+            let z = -TABLE_H * ((3.0 * t) % 1.0);
+            let zeta = -TABLE_H * ((11.0 * t + 0.3) % 1.0);
+            (r, z, zeta)
+        })
+        .collect()
+}
+
+/// Building the table of one frequency (done once per frequency).
+#[divan::bench(sample_count = 10)]
+fn finite_table_build() -> FiniteDepthTable {
+    FiniteDepthTable::new(divan::black_box(TABLE_K), TABLE_H)
+}
+
+/// 1000 evaluations through the table (value + ∂R, ∂z, ∂ζ).
+#[divan::bench(sample_count = 20)]
+fn finite_table_evaluate_1000(bencher: divan::Bencher) {
+    let table = FiniteDepthTable::new(TABLE_K, TABLE_H);
+    let points = table_points();
+    bencher.bench_local(|| {
+        points
+            .iter()
+            .map(|&(r, z, zeta)| table.wave_part(r, z, zeta).g.re)
+            .sum::<f64>()
+    });
+}
+
+/// The same 1000 evaluations by the direct integral (what the table replaced).
+#[divan::bench(sample_count = 5)]
+fn finite_direct_evaluate_1000(bencher: divan::Bencher) {
+    let points = table_points();
+    bencher.bench_local(|| {
+        points
+            .iter()
+            .map(|&(r, z, zeta)| wave_part(TABLE_K, TABLE_H, r, z, zeta).g.re)
+            .sum::<f64>()
+    });
 }

@@ -374,10 +374,11 @@ pub fn solve_frequency_with_field(
     // far-field damping from Kochin functions
     let angles = kochin_angles_rad(KOCHIN_SAMPLES);
     let with_dipole = sol.dipole.is_some();
-    let kochin = KochinOperator::new(body, k, depth, &angles, with_dipole, false).apply(&sol);
+    let gauss = settings.kochin_gauss_points;
+    let kochin = KochinOperator::new(body, k, depth, &angles, with_dipole, false, gauss).apply(&sol);
     let kochin_d = spec
         .far_field_drift
-        .then(|| KochinOperator::new(body, k, depth, &angles, with_dipole, true).apply(&sol));
+        .then(|| KochinOperator::new(body, k, depth, &angles, with_dipole, true, gauss).apply(&sol));
     let h_rad: Vec<Vec<C>> = (0..6)
         .map(|j| (0..KOCHIN_SAMPLES).map(|t| kochin[(t, j)]).collect())
         .collect();
@@ -466,7 +467,7 @@ pub fn solve_frequency_with_field(
     // total disturbance Kochin function (and dH/dθ) in the incident direction
     let at_beta = |derivative: bool| -> Vec<C> {
         let betas: Vec<f64> = spec.headings_deg.iter().map(|b| b.to_radians()).collect();
-        let h = KochinOperator::new(body, k, depth, &betas, with_dipole, derivative).apply(&sol);
+        let h = KochinOperator::new(body, k, depth, &betas, with_dipole, derivative, gauss).apply(&sol);
         (0..nb)
             .map(|ib| disturbance(omega, &rao[ib], ib, |p| h[(ib, p)]))
             .collect()
@@ -501,7 +502,12 @@ pub fn solve_frequency_with_field(
         let points: Vec<[f64; 3]> = segments.iter().map(|s| s.1).collect();
         let wl_phi = potential_at_points(body, fs, &settings, &points, &sol.sigma);
         let gauss_velocities = if settings.near_field_gauss_points {
-            Some(crate::solver::velocity_at_gauss_points(body, &settings, &sol)?)
+            Some(crate::solver::velocity_at_gauss_points(
+                body,
+                &settings,
+                &sol,
+                Some((k, depth)),
+            )?)
         } else {
             None
         };

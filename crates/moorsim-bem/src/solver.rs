@@ -142,6 +142,24 @@ pub struct SolverSettings {
     /// terms at the 2×2 Gauss points of each panel ([`velocity_at_gauss_points`];
     /// default) instead of the centroids.
     pub near_field_gauss_points: bool,
+    /// Kochin functions (far-field damping and drift) from the 2×2 Gauss
+    /// points of each panel ([`KochinOperator`]) instead of its centroid
+    /// (default). The Gauss rule is the exact panel integral to O((kΔ)⁴), but on
+    /// the box barge of issue 14 §2 it moved the short-wave far-field drift by
+    /// 1–3 % and not towards the converged value (the centroid rule's error
+    /// partly offsets the O(h) error of the source density; docs/validation/bem.md),
+    /// so it is an option, not the default.
+    pub kochin_gauss_points: bool,
+    /// Near-field Gauss-point velocities: carry the smooth part of the
+    /// disturbance velocity from the centroid to the points with the vertical
+    /// profile of the waves ([`velocity_at_gauss_points`]) instead of taking it
+    /// constant over the panel (default). An option, not the default: it brings
+    /// the short-wave near field of the 100 m box of issue 14 §2 towards the far
+    /// field (+20 % → +13 % at 135°, 6336 panels) but moves the fixed hemisphere
+    /// (−0.6 % → −1.6 %) and the bottom-mounted cylinder at ka = 2 (−2.6 % →
+    /// −10 %) away from theirs: the remainder it scales is not a pure wave field
+    /// (docs/validation/bem.md).
+    pub near_field_wave_profile: bool,
 }
 
 /// The boundary integral equation.
@@ -170,6 +188,8 @@ impl Default for SolverSettings {
             formulation: Formulation::Source,
             reciprocity: true,
             near_field_gauss_points: true,
+            kochin_gauss_points: false,
+            near_field_wave_profile: false,
         }
     }
 }
@@ -961,14 +981,25 @@ pub fn potential_at_points(
 /// velocity of `sol` is corrected by the panels within the near-field radius
 /// directly or through their free-surface image — the own panel, whose tangential velocity
 /// varies strongly (logarithmically at its edges), and its neighbours — through
-/// their Rankine part 1/r + 1/r′; the smooth wave part and the contribution of
-/// the distant panels are taken as constant over the panel. Used by the near-field drift, whose velocity-squared and
-/// motion × pressure-gradient terms converge much faster with this panel
-/// quadrature than with the centroid values (docs/validation/bem.md).
+/// their Rankine part 1/r + 1/r′. The rest (the wave part and the distant
+/// panels) is smooth across the panel: with `wave` = (k, depth) and
+/// [`SolverSettings::near_field_wave_profile`] it is carried from the centroid
+/// to the points with the vertical profile of the outgoing waves,
+/// Z(z_q)/Z(z_c) for the horizontal and Z′(z_q)/Z′(z_c) for the vertical
+/// component ([`kochin_profile`]: e^{k(z_q − z_c)} in deep water), otherwise
+/// taken as constant. (Constant, the velocity-squared term of a panel of height
+/// Δz misses the e^{2kz} growth of the cross term between the incident wave —
+/// exact at the points — and the reflected one: on a wall-sided hull in short
+/// waves a 6 % deficit at kΔz = 0.8 that the 4× cancellation with the waterline
+/// term turned into +20 % in the oblique-sea sway drift of a box; issue 14 §2.)
+/// Used by the near-field drift, whose velocity-squared and motion ×
+/// pressure-gradient terms converge much faster with this panel quadrature than
+/// with the centroid values (docs/validation/bem.md).
 pub fn velocity_at_gauss_points(
     body: &BemBody,
     settings: &SolverSettings,
     sol: &FieldSolution,
+    wave: Option<(f64, Option<f64>)>,
 ) -> Result<GaussVelocities> {
     let vel = sol
         .velocity
@@ -994,7 +1025,27 @@ pub fn velocity_at_gauss_points(
             };
             let pts: [([f64; 3], f64); 4] = std::array::from_fn(|q| (off(gauss[j][q].0), gauss[j][q].1));
             let centre = off(pj.centroid);
-            let mut u: Vec<[[C; 3]; 4]> = (0..np).map(|p| [vel[p][j]; 4]).collect();
+            // the smooth part's change from the centroid to each point
+            let factor: [[f64; 3]; 4] = match wave {
+                Some((k, depth)) if settings.near_field_wave_profile && !lid => {
+                    let zc = pj.centroid[2];
+                    let (h0, v0) = (kochin_profile(k, depth, zc), kochin_profile_dz(k, depth, zc));
+                    std::array::from_fn(|q| {
+                        let zq = pts[q].0[2];
+                        let fh = kochin_profile(k, depth, zq) / h0;
+                        let fv = if v0.abs() > 1e-300 {
+                            kochin_profile_dz(k, depth, zq) / v0
+                        } else {
+                            fh
+                        };
+                        [fh, fh, fv]
+                    })
+                }
+                _ => [[1.0; 3]; 4],
+            };
+            let mut u: Vec<[[C; 3]; 4]> = (0..np)
+                .map(|p| std::array::from_fn(|q| std::array::from_fn(|c| vel[p][j][c] * factor[q][c])))
+                .collect();
             for (i, el) in body.elements.iter().enumerate() {
                 // the panels whose own singular part varies across panel j: the
                 // direct and free-surface image distance within the near-field radius
@@ -1013,7 +1064,7 @@ pub fn velocity_at_gauss_points(
                     for (p, up) in u.iter_mut().enumerate() {
                         let s = sol.sigma[p][i];
                         for c in 0..3 {
-                            up[q][c] += s * (gq[c] - g0[c]);
+                            up[q][c] += s * (gq[c] - factor[q][c] * g0[c]);
                         }
                     }
                 }
@@ -1292,9 +1343,13 @@ fn kochin_profile_dz(k: f64, depth_m: Option<f64>, zeta: f64) -> f64 {
 /// double-layer densities of a [`FieldSolution`]:
 ///
 /// ```text
-/// E_tJ   = A_J ψ_t(ξ_J),     E^d_tJ = −A_J ∂ψ_t/∂n (ξ_J),
+/// E_tJ   = ∫∫_J ψ_t dS,     E^d_tJ = −∫∫_J ∂ψ_t/∂n dS,
 /// ψ_t(ξ) = Z(ζ) e^{ik(ξ cos θ_t + η sin θ_t)},
 /// ```
+///
+/// the panel integrals by the centroid rule A_J ψ_t(ξ_J) (error O((kΔ)²) on a
+/// panel of size Δ), or with `gauss_points` by the 2×2 Gauss rule of
+/// [`gauss_points_2x2`] (error O((kΔ)⁴); [`SolverSettings::kochin_gauss_points`]).
 ///
 /// Z the vertical profile ([`kochin_profile`]: e^{Kζ} deep, cosh k₀(ζ+h)/cosh k₀h
 /// in depth h), so that in deep water the far field is
@@ -1314,6 +1369,7 @@ impl KochinOperator {
         angles_rad: &[f64],
         with_dipole: bool,
         derivative: bool,
+        gauss_points: bool,
     ) -> Self {
         let nf = body.elements.len();
         let trig: Vec<(f64, f64)> = angles_rad.iter().map(|t| t.sin_cos()).collect();
@@ -1322,25 +1378,41 @@ impl KochinOperator {
             .elements
             .par_iter()
             .map(|el| {
-                let c = el.flat.centroid;
                 let n = el.flat.normal;
-                let a = el.flat.area;
-                let z = kochin_profile(k, depth_m, c[2]);
-                let dz = kochin_profile_dz(k, depth_m, c[2]);
+                let points: Vec<([f64; 3], f64)> = if gauss_points {
+                    gauss_points_2x2(&el.flat).to_vec()
+                } else {
+                    vec![(el.flat.centroid, el.flat.area)]
+                };
+                let profile: Vec<(f64, f64)> = points
+                    .iter()
+                    .map(|(q, _)| {
+                        (
+                            kochin_profile(k, depth_m, q[2]),
+                            kochin_profile_dz(k, depth_m, q[2]),
+                        )
+                    })
+                    .collect();
                 trig.iter()
                     .map(|&(st, ct)| {
-                        let e = C::from_polar(1.0, k * (c[0] * ct + c[1] * st));
-                        let single = e * (a * z);
-                        // ∂ψ/∂n = (Z′ n_z + ik Z (n_x cos θ + n_y sin θ)) e^{...}
-                        let dpsi = e * C::new(dz * n[2], k * z * (n[0] * ct + n[1] * st));
-                        let dipole = -dpsi * a;
-                        if derivative {
-                            let dphase = C::new(0.0, k * (-c[0] * st + c[1] * ct));
-                            let ddpsi = e * C::new(0.0, k * z * (-n[0] * st + n[1] * ct));
-                            (single * dphase, dipole * dphase - ddpsi * a)
-                        } else {
-                            (single, dipole)
+                        let (mut single, mut dipole) = (C::new(0.0, 0.0), C::new(0.0, 0.0));
+                        for (&(c, a), &(z, dz)) in points.iter().zip(&profile) {
+                            let e = C::from_polar(1.0, k * (c[0] * ct + c[1] * st));
+                            let s = e * (a * z);
+                            // ∂ψ/∂n = (Z′ n_z + ik Z (n_x cos θ + n_y sin θ)) e^{...}
+                            let dpsi = e * C::new(dz * n[2], k * z * (n[0] * ct + n[1] * st));
+                            let d = -dpsi * a;
+                            if derivative {
+                                let dphase = C::new(0.0, k * (-c[0] * st + c[1] * ct));
+                                let ddpsi = e * C::new(0.0, k * z * (-n[0] * st + n[1] * ct));
+                                single += s * dphase;
+                                dipole += d * dphase - ddpsi * a;
+                            } else {
+                                single += s;
+                                dipole += d;
+                            }
                         }
+                        (single, dipole)
                     })
                     .collect()
             })
@@ -1367,7 +1439,7 @@ impl KochinOperator {
 /// The matrix E (angles × full elements) with H(θ_t) = Σ_J E_tJ σ_J the
 /// Kochin function of a source solution ([`KochinOperator`] without dipoles).
 pub fn kochin_matrix(body: &BemBody, k: f64, depth_m: Option<f64>, angles_rad: &[f64]) -> Mat<C> {
-    KochinOperator::new(body, k, depth_m, angles_rad, false, false).single
+    KochinOperator::new(body, k, depth_m, angles_rad, false, false, true).single
 }
 
 /// Dot product helper for callers.
@@ -1389,6 +1461,104 @@ mod tests {
         assert!(
             e.contains("influence matrix") && e.contains("fewer panels"),
             "{e}"
+        );
+    }
+
+    /// The single-layer Kochin function of a unit source density on a closed
+    /// box 4 × 2 × 2 m (draft 2 m), 4 × 2 × 2 panels, kΔ = 1, against its closed
+    /// form Σ_faces ∫∫ e^{kz} e^{ik(x cos θ + y sin θ)} dS (products of
+    /// 1-D integrals): the 2×2 Gauss rule within 1e-3, the centroid rule (the
+    /// default) a few per cent off (its error (kΔ)²/24 per direction; issue 14 §2
+    /// asked whether this makes the short-wave far-field drift fall low: it moves
+    /// it by 1–3 % only, docs/validation/bem.md).
+    #[test]
+    fn kochin_panel_integrals_converge_at_one_radian_per_panel() {
+        let (l, b, t, k) = (4.0, 2.0, 2.0, 1.0);
+        let mesh = moorsim_mesh::generators::box_barge(l, b, t, 4, 2, 2, false).expect("box");
+        let body = BemBody::new(&mesh, None).expect("body");
+        let line = |q: f64, a: f64| -> C {
+            // ∫_{−a/2}^{a/2} e^{iqs} ds
+            if q.abs() < 1e-12 {
+                C::new(a, 0.0)
+            } else {
+                C::new(2.0 * (0.5 * q * a).sin() / q, 0.0)
+            }
+        };
+        let iz = (1.0 - (-k * t).exp()) / k;
+        let angles: Vec<f64> = (0..12).map(|i| 0.3 + i as f64 * PI / 6.0).collect();
+        let (mut worst_gauss, mut worst_centroid) = (0.0f64, 0.0f64);
+        for (gauss, worst) in [(true, &mut worst_gauss), (false, &mut worst_centroid)] {
+            let e = KochinOperator::new(&body, k, None, &angles, false, false, gauss).single;
+            for (it, th) in angles.iter().enumerate() {
+                let (qx, qy) = (k * th.cos(), k * th.sin());
+                let ends = 2.0 * (0.5 * qx * l).cos() * line(qy, b) * iz;
+                let sides = 2.0 * (0.5 * qy * b).cos() * line(qx, l) * iz;
+                let bottom = (-k * t).exp() * line(qx, l) * line(qy, b);
+                let exact = ends + sides + bottom;
+                let ours: C = (0..e.ncols()).map(|j| e[(it, j)]).sum();
+                *worst = worst.max((ours - exact).norm() / exact.norm());
+            }
+        }
+        assert!(worst_gauss < 1e-3, "2×2 Gauss Kochin: {worst_gauss:e}");
+        assert!(worst_centroid > 1e-2, "centroid Kochin: {worst_centroid:e}");
+    }
+
+    /// The near-field Gauss-point velocities of a smooth disturbance (σ = 0, so
+    /// no near-panel Rankine correction): a wave e^{kz} e^{iky} given at the
+    /// centroids of the end wall x = L/2 of a box (panels 1 m high, k = 0.8,
+    /// kΔz = 0.8, the 1100-panel barge at ω = 2 of issue 14 §2). ∫∫|v|² dS over
+    /// the wall with the wave profile (default) against the exact
+    /// ∫ e^{2kz} dz × ∫ dy × 2k²: within 3e-3 (the 2-point Gauss rule's own error
+    /// for e^{2kz} over 2kΔz = 1.6 is 1.5e-3); taken constant over each panel
+    /// (the default) it is S(kΔz) − 1 ≈ 11 % short, S(x) = sinh x/x.
+    #[test]
+    fn gauss_velocities_follow_the_wave_profile() {
+        let (l, b, t, k) = (4.0, 2.0, 2.0, 0.8);
+        let mesh = moorsim_mesh::generators::box_barge(l, b, t, 4, 2, 2, false).expect("box");
+        let body = BemBody::new(&mesh, None).expect("body");
+        let n = body.elements.len();
+        let wave = |x: [f64; 3]| -> [C; 3] {
+            let e = C::from_polar((k * x[2]).exp(), k * x[1]);
+            [C::new(0.0, 0.0), e * C::new(0.0, k), e * k]
+        };
+        let sol = FieldSolution {
+            sigma: vec![vec![C::new(0.0, 0.0); n]],
+            dipole: None,
+            potential: vec![vec![C::new(0.0, 0.0); n]],
+            velocity: Some(vec![
+                body.elements.iter().map(|e| wave(e.flat.centroid)).collect(),
+            ]),
+        };
+        let on_wall: Vec<usize> = (0..n)
+            .filter(|&j| (body.elements[j].flat.centroid[0] - 0.5 * l).abs() < 1e-9)
+            .collect();
+        let exact = 2.0 * k * k * b * (1.0 - (-2.0 * k * t).exp()) / (2.0 * k);
+        let integral = |profile: bool| -> f64 {
+            let settings = SolverSettings {
+                near_field_wave_profile: profile,
+                ..SolverSettings::default()
+            };
+            let gv = velocity_at_gauss_points(&body, &settings, &sol, Some((k, None))).expect("gauss");
+            on_wall
+                .iter()
+                .map(|&j| {
+                    (0..4)
+                        .map(|q| {
+                            let v = gv.velocity[0][j][q];
+                            gv.points[j][q].1 * (v[0].norm_sqr() + v[1].norm_sqr() + v[2].norm_sqr())
+                        })
+                        .sum::<f64>()
+                })
+                .sum()
+        };
+        let (with, without) = (integral(true), integral(false));
+        assert!(
+            ((with - exact) / exact).abs() < 3e-3,
+            "wave profile: {with} vs {exact}"
+        );
+        assert!(
+            (without - exact) / exact < -0.05,
+            "constant: {without} vs {exact}"
         );
     }
 }

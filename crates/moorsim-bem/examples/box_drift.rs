@@ -1,0 +1,214 @@
+//! Mean drift of the box barge 100 × 20 × 10 m (issue 14 §2): far field, near
+//! field and their convergence with the mesh, freely floating on soft springs
+//! (G 2 m below the waterline, radii of gyration 7 / 28.75 / 28.75 m: the
+//! example `bem-box-barge-drift` scaled) or fixed (FIXED=1), deep water, headings
+//! 180°, 135°, 90°, with a lid. Env: MESH=nx,ny,nz (full-body panels along,
+//! across, down; default 50,10,5 = 1100 panels), SPACING=cosine (default
+//! uniform), LID_M (lid panel size, default the mean hull panel size), LID_Z
+//! (lid depth, default −10⁻³ × the body size, as the CLI), OMEGA=w1,w2,... (rad/s; default 0.5,1.0,1.5,2.0), NOLID=1,
+//! NEAR=profile (the near field's smooth velocity carried with the wave profile; default constant),
+//! FORMULATION=potential (far field only), KOCHIN=gauss (Kochin functions by the 2×2 Gauss rule; default the centroid rule), GDF=path (write the full hull to path and the lid to path.lid.gdf for
+//! tests/data/capytaine_box_drift.py). Prints, per ω and heading, the far field
+//! (F_x, F_y, M_z), the same from every other Kochin sample (resolution
+//! check) and the near field.
+use moorsim_bem::BemBody;
+use moorsim_bem::analysis::{AnalysisSpec, solve_frequency};
+use moorsim_bem::solver::{Formulation, SolverSettings};
+use moorsim_core::{Water, WaterDepth};
+use moorsim_mesh::Symmetry;
+use moorsim_mesh::generators::{Spacing, box_barge_spaced};
+use std::time::Instant;
+
+const RHO: f64 = 1025.0;
+const G: f64 = 9.81;
+const L: f64 = 100.0;
+const B: f64 = 20.0;
+const T: f64 = 10.0;
+const ZG: f64 = -2.0;
+
+fn list(name: &str, default: &str) -> Vec<f64> {
+    std::env::var(name)
+        .unwrap_or_else(|_| default.to_string())
+        .split(',')
+        .map(|s| s.trim().parse().expect("a number"))
+        .collect()
+}
+
+/// Mass, hydrostatic and external stiffness of the floating box about the
+/// waterline centre (C44 = ρg∇(B²/12T + z_B − z_G), C55 likewise with L).
+type Matrix6 = [[f64; 6]; 6];
+
+fn matrices(fixed: bool) -> (Matrix6, Matrix6, Matrix6) {
+    let vol = L * B * T;
+    let m = RHO * vol;
+    let mut mm = [[0.0; 6]; 6];
+    for (i, row) in mm.iter_mut().enumerate().take(3) {
+        row[i] = m;
+    }
+    mm[0][4] = m * ZG;
+    mm[4][0] = m * ZG;
+    mm[1][3] = -m * ZG;
+    mm[3][1] = -m * ZG;
+    mm[3][3] = m * (7.0f64.powi(2) + ZG * ZG);
+    mm[4][4] = m * (28.75f64.powi(2) + ZG * ZG);
+    mm[5][5] = m * 28.75f64.powi(2);
+    let zb = -0.5 * T;
+    let mut c = [[0.0; 6]; 6];
+    c[2][2] = RHO * G * L * B;
+    c[3][3] = RHO * G * vol * (B * B / (12.0 * T) + zb - ZG);
+    c[4][4] = RHO * G * vol * (L * L / (12.0 * T) + zb - ZG);
+    let mut ext = [[0.0; 6]; 6];
+    let (k_lin, k_rot) = if fixed { (1e12, 1e15) } else { (1e5, 1e8) };
+    for (i, row) in ext.iter_mut().enumerate() {
+        row[i] = if i < 3 { k_lin } else { k_rot };
+    }
+    if !fixed {
+        ext[2][2] = 0.0;
+        ext[3][3] = 0.0;
+        ext[4][4] = 0.0;
+    }
+    (mm, c, ext)
+}
+
+fn main() {
+    let n = list("MESH", "50,10,5");
+    let (nx, ny, nz) = (n[0] as usize, n[1] as usize, n[2] as usize);
+    let spacing = match std::env::var("SPACING").as_deref() {
+        Ok("cosine") => Spacing::Cosine,
+        _ => Spacing::Uniform,
+    };
+    let fixed = std::env::var("FIXED").is_ok();
+    let omegas = list("OMEGA", "0.5,1.0,1.5,2.0");
+    let full = box_barge_spaced(L, B, T, nx, ny, nz, false, spacing).expect("box");
+    let size: f64 = std::env::var("LID_M")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| (full.area_m2() / full.n_panels_full() as f64).sqrt());
+    let lid_z: f64 = std::env::var("LID_Z")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(-1e-3 * full.bounding_size_m());
+    if let Ok(path) = std::env::var("GDF") {
+        let lid = full.waterplane_lid_at(size, lid_z).expect("lid");
+        std::fs::write(&path, moorsim_mesh::io::write_gdf(&full, "box", G)).expect("write");
+        std::fs::write(
+            format!("{path}.lid.gdf"),
+            moorsim_mesh::io::write_gdf(&lid, "lid", G),
+        )
+        .expect("write");
+    }
+    let half = box_barge_spaced(L, B, T, nx, ny, nz, true, spacing).expect("box");
+    let quarter = half
+        .symmetric_part(Symmetry {
+            xz_plane: true,
+            yz_plane: true,
+        })
+        .expect("quarter");
+    let lid = quarter.waterplane_lid_at(size, lid_z).expect("lid");
+    let lid = std::env::var("NOLID").is_err().then_some(lid);
+    let body = BemBody::new(&quarter, lid.as_ref()).expect("body");
+    let (mm, c, ext) = matrices(fixed);
+    let headings = vec![180.0, 135.0, 90.0];
+    let potential = std::env::var("FORMULATION").as_deref() == Ok("potential");
+    let spec = AnalysisSpec {
+        water: Water {
+            depth: WaterDepth::Infinite,
+            rho_kg_m3: RHO,
+            g_m_s2: G,
+        },
+        omega_rad_s: omegas.clone(),
+        headings_deg: headings.clone(),
+        mass_matrix: mm,
+        hydrostatic_stiffness: c,
+        external_damping: [[0.0; 6]; 6],
+        external_stiffness: ext,
+        cog_m: [0.0, 0.0, ZG],
+        far_field_drift: true,
+        near_field_drift: !potential,
+        limits: false,
+        settings: SolverSettings {
+            kochin_gauss_points: std::env::var("KOCHIN").as_deref() == Ok("gauss"),
+            near_field_wave_profile: std::env::var("NEAR").as_deref() == Ok("profile"),
+            formulation: if potential {
+                Formulation::Potential
+            } else {
+                Formulation::Source
+            },
+            ..SolverSettings::default()
+        },
+    };
+    println!(
+        "box {L} x {B} x {T} m, {nx} x {ny} x {nz} {spacing:?}: {} hull panels (full), lid {}, {}",
+        full.n_panels_full(),
+        body.n_lid * body.images.len(),
+        if fixed { "fixed" } else { "free" }
+    );
+    for &w in &omegas {
+        let t = Instant::now();
+        let r = solve_frequency(&body, &spec, w).expect("solve");
+        let far = r.drift_far_field.as_ref().expect("far");
+        let nan = vec![[f64::NAN; 6]; headings.len()];
+        let near = r.drift_near_field.as_ref().unwrap_or(&nan);
+        let k = w * w / G;
+        let lambda = 2.0 * std::f64::consts::PI / k;
+        println!(
+            "omega {w:.3} kL {:.1} lambda/panel {:.1} ({:.2} s) A33 {:.5e} B33 {:.5e} B22 {:.5e}",
+            k * L,
+            lambda / size,
+            t.elapsed().as_secs_f64(),
+            r.added_mass[2][2],
+            r.damping[2][2],
+            r.damping[1][1]
+        );
+        for (ib, h) in headings.iter().enumerate() {
+            let hk = &r.kochin_total[ib];
+            let coarse: Vec<_> = hk.iter().step_by(2).copied().collect();
+            let fc = moorsim_bem::drift::far_field(
+                &coarse,
+                r.kochin_total_beta[ib],
+                h.to_radians(),
+                RHO,
+                w,
+                G,
+                &moorsim_bem::drift::FarFieldConstants::deep(k),
+            );
+            let consts = moorsim_bem::drift::FarFieldConstants::deep(k);
+            let (radiated, interference) =
+                moorsim_bem::drift::energy_balance(hk, r.kochin_total_beta[ib], RHO, w, G, &consts);
+            // the same force with the interference term replaced by the optical
+            // theorem: F = ρk c_s ∫|H|² (cos β − cos θ, sin β − sin θ) dθ
+            let beta = h.to_radians();
+            let dth = 2.0 * std::f64::consts::PI / hk.len() as f64;
+            let (mut ox, mut oy) = (0.0, 0.0);
+            for (i, v) in hk.iter().enumerate() {
+                let t = i as f64 * dth;
+                ox += v.norm_sqr() * (beta.cos() - t.cos());
+                oy += v.norm_sqr() * (beta.sin() - t.sin());
+            }
+            let f_opt = RHO * k * consts.scattered * dth;
+            println!(
+                "  {h:>5.1}: energy radiated {radiated:.5e} interference {interference:.5e} ({:+.2} %), optical-theorem far {:+.5e} {:+.5e}",
+                100.0 * (radiated + interference) / radiated,
+                f_opt * ox,
+                f_opt * oy
+            );
+            println!(
+                "  {h:>5.1}: far {:+.5e} {:+.5e} {:+.5e} | far/2 {:+.5e} {:+.5e} | near {:+.5e} {:+.5e} {:+.5e} | rao |x| {:.3e} {:.3e} {:.3e} {:.3e} {:.3e} {:.3e}",
+                far[ib][0],
+                far[ib][1],
+                far[ib][5],
+                fc[0],
+                fc[1],
+                near[ib][0],
+                near[ib][1],
+                near[ib][5],
+                r.rao[ib][0].norm(),
+                r.rao[ib][1].norm(),
+                r.rao[ib][2].norm(),
+                r.rao[ib][3].norm(),
+                r.rao[ib][4].norm(),
+                r.rao[ib][5].norm()
+            );
+        }
+    }
+}

@@ -16,11 +16,14 @@
 //!   [`hawser`], [`linear_spring`], [`drift_loads`], [`equilibrium`], [`stability`],
 //!   [`stability_map`], [`spm_simulation`].
 //! * [`decay`] — decay (extinction) test analysis (Wichers §2.4.2).
+//! * [`cummins`] — the 6-DOF time-domain model with radiation memory
+//!   (Cummins equation, Wichers eq. 6.2.2).
 
 // `!(x > 0.0)` is the NaN-rejecting validation idiom used throughout.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod cross_flow_drag;
+pub mod cummins;
 pub mod current_load;
 pub mod decay;
 pub mod drift_loads;

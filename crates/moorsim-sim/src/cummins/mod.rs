@@ -1,0 +1,32 @@
+//! The 6-DOF time-domain model of a moored floating body: the Cummins
+//! (1962) equation with radiation memory, first-order and slow-drift wave
+//! loads, current, wind, viscous roll damping and any mooring element
+//! (Wichers 1988 eq. 6.2.2, §2.2). See `docs/theory/time-domain.md`.
+//!
+//! * [`retardation`]: K(t) from B(ω), A∞ (database or Ogilvie), and the
+//!   check that both rebuild A(ω), B(ω).
+//! * [`state_space`]: the stable state-space fit of K per DOF pair
+//!   (frequency-domain identification, Perez & Fossen 2008/2009).
+//! * [`wave_loads`]: first-order wave loads from the excitation, long- and
+//!   short-crested, at the relative heading and the slow position.
+//! * [`model`]: the equation of motion, its frames and terms.
+//! * [`simulation`]: RK4 integration with state-space or direct convolution.
+//! * [`extremes`]: peaks and the most probable maximum (Rayleigh,
+//!   Weibull, Gumbel over seeds).
+
+pub mod extremes;
+pub mod model;
+pub mod retardation;
+pub mod simulation;
+pub mod state_space;
+pub mod wave_loads;
+
+pub use extremes::{Extremes, gumbel_mpm};
+pub use model::{CumminsModel, CumminsOptions, MemoryMethod, RollDamping};
+pub use retardation::{HighFrequencyTail, ReconstructionCheck, Retardation, RetardationOptions};
+pub use simulation::{InitialState, SimulationSettings, TimeDomainRecord, simulate};
+pub use state_space::{FitOptions, StateSpaceMemory};
+pub use wave_loads::{DirectionalComponents, FirstOrderWaveLoads, directional_weights};
+
+#[cfg(test)]
+mod tests;

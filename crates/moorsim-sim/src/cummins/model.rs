@@ -1,0 +1,331 @@
+//! The 6-DOF equation of motion of a moored floating body with radiation
+//! memory (Cummins 1962; Wichers 1988 eq. 6.2.2 with the memory functions
+//! of §2.2):
+//!
+//! (M + A∞) ν̇ + ∫₀ᵗ K(t − τ) ν(τ) dτ + C η_h = F_wave(1) + F_drift(2) + F_current + F_wind + F_mooring + F_viscous + F_coriolis
+//!
+//! **Coordinates and frames.** η = [x(1), x(2), x(3), φ, θ, ψ]: the position
+//! of G in earth axes and the roll, pitch and yaw (heading) angles; ψ may
+//! be large (weathervaning), φ and θ are small. The equation is written in
+//! the *heading frame* (earth axes turned by ψ about z; body axes for small
+//! φ, θ): ν = [u, v, ẋ(3), φ̇, θ̇, ψ̇] with [u, v] = Tᵀ(ψ)[ẋ(1), ẋ(2)] as in
+//! the 3-DOF model (eq. 3.2.4), and ẍ(j) = T ν̇_j + Ṫ ν_j back in earth axes.
+//!
+//! | term | frame | source |
+//! |---|---|---|
+//! | (M + A∞), K(t) | heading frame, about G | HydroDb moved to G; [`super::retardation`] |
+//! | C η_h, η_h = [0, 0, x(3), φ, θ, 0] | heading frame | HydroDb hydrostatics (heave, roll, pitch) |
+//! | F_wave(1) | heading frame, relative heading to the slow heading, phase at the slow position | [`super::wave_loads`], eq. 6.2.5 |
+//! | F_drift(2) | body axes (surge, sway, yaw) | [`crate::drift_loads`] (Newman / mean-frequency / full QTF, large-amplitude fan) |
+//! | −B₁ u (wave drift damping) | body axes, surge | Aranha / Table 5.1, as the 3-DOF model |
+//! | F_current, F_wind | body axes (surge, sway, yaw) | [`crate::current_load`], [`crate::wind_load`] |
+//! | F_viscous, roll | heading frame | −b₁ φ̇ − b₂ φ̇|φ̇| (linear + quadratic roll damping) |
+//! | F_mooring | earth axes → heading frame | [`crate::mooring::MooringElement`] at the full 6-DOF pose |
+//! | F_coriolis | heading frame | (M + a22) v r on surge, −(M + a11) u r on sway, with the low-frequency added mass (eq. 3.4.1.7, the 3-DOF model's current form) |
+//!
+//! The convolution is of the heading-frame velocity history (the
+//! seakeeping-frame approximation, Fossen 2005, valid while the yaw rate is
+//! slow against the decay of K).
+//!
+//! The slow position and heading that the first-order wave phase and the
+//! relative heading use are a first-order low-pass of the motion with time
+//! constant [`CumminsModel::slow_time_constant_s`] (they are states of the
+//! ODE: η̄' = (η − η̄)/T_s).
+
+#![allow(clippy::needless_range_loop)] // index loops mirror the matrix algebra.
+
+use moorsim_core::error::{Error, Result};
+use moorsim_hydro::{HydroDb, Matrix6, move_reference_point};
+
+use super::retardation::{ReconstructionCheck, Retardation, RetardationOptions};
+use super::state_space::{FitOptions, StateSpaceMemory};
+use super::wave_loads::FirstOrderWaveLoads;
+use crate::current_load::CurrentLoad;
+use crate::drift_loads::DriftLoads;
+use crate::mooring::{Element, MooringElement, Pose};
+use crate::wind_load::WindLoad;
+
+/// How the memory integral is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MemoryMethod {
+    /// The state-space fit of [`super::state_space`] (O(order) per step).
+    StateSpace,
+    /// Direct convolution of K(t) with the velocity history (the reference).
+    Direct,
+    /// No radiation memory (K = 0), e.g. for the energy check.
+    Off,
+}
+
+/// Linear and quadratic viscous roll damping: M4 = −b₁ φ̇ − b₂ φ̇|φ̇|.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RollDamping {
+    /// b₁, N·m·s/rad.
+    pub linear_n_m_s: f64,
+    /// b₂, N·m·s²/rad².
+    pub quadratic_n_m_s2: f64,
+}
+
+/// The 6-DOF model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CumminsModel {
+    /// Body name (from the database).
+    pub name: String,
+    /// G in the database's body axes, m.
+    pub cog_m: [f64; 3],
+    /// Rigid-body mass matrix about G.
+    pub mass_matrix: Matrix6,
+    /// Hydrostatic restoring about G (heave, roll, pitch rows and columns used).
+    pub hydrostatic_stiffness: Matrix6,
+    /// K(t) and A∞ (about G).
+    pub retardation: Retardation,
+    /// The check of K and A∞ against the database.
+    pub reconstruction: ReconstructionCheck,
+    /// The state-space fit of K.
+    pub state_space: StateSpaceMemory,
+    /// Which memory evaluation the simulation uses.
+    pub memory: MemoryMethod,
+    /// Low-frequency added mass (A(0), or the lowest frequency) for the Coriolis terms.
+    pub low_frequency_added_mass: Matrix6,
+    /// First-order wave loads.
+    pub waves: Option<FirstOrderWaveLoads>,
+    /// Second-order drift loads (surge, sway, yaw).
+    pub drift: Option<DriftLoads>,
+    /// Wave drift damping in surge, N·s/m.
+    pub surge_drift_damping_n_s_m: f64,
+    /// Current loads.
+    pub current: Option<CurrentLoad>,
+    /// Wind loads.
+    pub wind: Option<WindLoad>,
+    /// Viscous roll damping.
+    pub roll_damping: RollDamping,
+    /// Mooring elements (attached about G).
+    pub mooring: Vec<Element>,
+    /// Time constant of the slow position / heading filter, s.
+    pub slow_time_constant_s: f64,
+    /// (M + A∞)⁻¹.
+    inverse_mass: Matrix6,
+}
+
+/// G from a mass matrix about the reference point: x_g = M₂₆/m,
+/// y_g = −M₁₆/m, z_g = M₁₅/m.
+pub fn centre_of_gravity(mass_matrix: &Matrix6) -> Result<[f64; 3]> {
+    let m = mass_matrix[0][0];
+    if !(m > 0.0) {
+        return Err(Error::invalid(
+            "hydrodb mass_matrix",
+            "mass_matrix[0][0] is not > 0: the 6-DOF model needs the rigid-body mass",
+        ));
+    }
+    Ok([mass_matrix[1][5] / m, -mass_matrix[0][5] / m, mass_matrix[0][4] / m])
+}
+
+/// Options for building the model from a database.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct CumminsOptions {
+    /// K(t) and A∞.
+    pub retardation: RetardationOptions,
+    /// The state-space fit.
+    pub fit: FitOptions,
+}
+
+impl CumminsModel {
+    /// The model of the body of `db` with no loads but hydrostatics and
+    /// radiation (add waves, drift, current, wind, damping and mooring by
+    /// setting the fields). The database is moved to G first.
+    pub fn from_db(db: &HydroDb, options: CumminsOptions) -> Result<CumminsModel> {
+        db.validate()?;
+        let cog_rel = centre_of_gravity(&db.mass_matrix)?;
+        let cog_m = std::array::from_fn(|k| db.reference_point_m[k] + cog_rel[k]);
+        let at_g = move_reference_point(db, cog_m)?;
+        let retardation = Retardation::from_db(&at_g, options.retardation)?;
+        let reconstruction = retardation.check(&at_g);
+        let state_space = StateSpaceMemory::fit(
+            &at_g.omega_rad_s,
+            &at_g.added_mass,
+            &at_g.radiation_damping,
+            &retardation,
+            options.fit,
+        )?;
+        let low_frequency_added_mass = at_g.added_mass_zero_frequency.unwrap_or(at_g.added_mass[0]);
+        let mut model = CumminsModel {
+            name: db.name.clone(),
+            cog_m,
+            mass_matrix: at_g.mass_matrix,
+            hydrostatic_stiffness: at_g.hydrostatic_stiffness,
+            retardation,
+            reconstruction,
+            state_space,
+            memory: MemoryMethod::StateSpace,
+            low_frequency_added_mass,
+            waves: None,
+            drift: None,
+            surge_drift_damping_n_s_m: 0.0,
+            current: None,
+            wind: None,
+            roll_damping: RollDamping::default(),
+            mooring: Vec::new(),
+            slow_time_constant_s: 100.0,
+            inverse_mass: [[0.0; 6]; 6],
+        };
+        model.update_inverse_mass()?;
+        Ok(model)
+    }
+
+    /// M + A∞.
+    pub fn total_mass(&self) -> Matrix6 {
+        let a = &self.retardation.infinite_added_mass;
+        std::array::from_fn(|i| std::array::from_fn(|j| self.mass_matrix[i][j] + a[i][j]))
+    }
+
+    /// Recompute (M + A∞)⁻¹ after changing the mass or A∞.
+    pub fn update_inverse_mass(&mut self) -> Result<()> {
+        let m = self.total_mass();
+        let mut inv = [[0.0; 6]; 6];
+        for j in 0..6 {
+            let mut e = [0.0; 6];
+            e[j] = 1.0;
+            let col = moorsim_core::linalg::solve(&m, &e).ok_or_else(|| {
+                Error::invalid(
+                    format!("body `{}`", self.name),
+                    "M + A∞ is singular: check the mass matrix and the infinite-frequency added mass",
+                )
+            })?;
+            for i in 0..6 {
+                inv[i][j] = col[i];
+            }
+        }
+        self.inverse_mass = inv;
+        Ok(())
+    }
+
+    /// Heading-frame velocities ν of the earth state (η, η̇).
+    pub fn heading_frame_velocity(eta: &[f64], eta_dot: &[f64]) -> [f64; 6] {
+        let (s, c) = eta[5].sin_cos();
+        [
+            c * eta_dot[0] + s * eta_dot[1],
+            -s * eta_dot[0] + c * eta_dot[1],
+            eta_dot[2],
+            eta_dot[3],
+            eta_dot[4],
+            eta_dot[5],
+        ]
+    }
+
+    /// The pose of G.
+    pub fn pose(eta: &[f64]) -> Pose {
+        Pose {
+            position_m: [eta[0], eta[1], eta[2]],
+            rotation_rad: [eta[3], eta[4], eta[5]],
+        }
+    }
+
+    /// Mooring wrench in the heading frame and each element's tension.
+    pub fn mooring_load(&self, eta: &[f64]) -> Result<([f64; 6], Vec<f64>)> {
+        let pose = Self::pose(eta);
+        let (s, c) = eta[5].sin_cos();
+        let mut f = [0.0; 6];
+        let mut tensions = Vec::with_capacity(self.mooring.len());
+        for e in &self.mooring {
+            let l = e.load(&pose)?;
+            let w = l.wrench;
+            f[0] += c * w[0] + s * w[1];
+            f[1] += -s * w[0] + c * w[1];
+            f[2] += w[2];
+            f[3] += c * w[3] + s * w[4];
+            f[4] += -s * w[3] + c * w[4];
+            f[5] += w[5];
+            tensions.push(l.tension_n);
+        }
+        Ok((f, tensions))
+    }
+
+    /// All loads except the memory, heading frame, at time t for the state
+    /// (η, η̇, slow [x̄(1), x̄(2), ψ̄]).
+    pub fn external_load(&self, t_s: f64, eta: &[f64], eta_dot: &[f64], slow: &[f64]) -> Result<[f64; 6]> {
+        let nu = Self::heading_frame_velocity(eta, eta_dot);
+        let psi = eta[5];
+        let mut f = [0.0; 6];
+        if let Some(w) = &self.waves {
+            let x = w.force(t_s, slow[0], slow[1], slow[2]);
+            for k in 0..6 {
+                f[k] += x[k];
+            }
+        }
+        let mut add3 = |x: [f64; 3]| {
+            f[0] += x[0];
+            f[1] += x[1];
+            f[5] += x[2];
+        };
+        if let Some(d) = &self.drift {
+            add3(d.loads(t_s, psi));
+        }
+        if let Some(c) = &self.current
+            && c.speed_m_s > 0.0
+        {
+            add3(c.loads(psi, nu[0], nu[1], nu[5]));
+        }
+        if let Some(w) = &self.wind {
+            add3(w.loads(t_s, psi, nu[0], nu[1]));
+        }
+        f[0] -= self.surge_drift_damping_n_s_m * nu[0];
+        let rd = &self.roll_damping;
+        f[3] -= rd.linear_n_m_s * nu[3] + rd.quadratic_n_m_s2 * nu[3] * nu[3].abs();
+        let eh = [0.0, 0.0, eta[2], eta[3], eta[4], 0.0];
+        for i in 0..6 {
+            for j in 2..5 {
+                f[i] -= self.hydrostatic_stiffness[i][j] * eh[j];
+            }
+        }
+        if !self.mooring.is_empty() {
+            let (m, _) = self.mooring_load(eta)?;
+            for k in 0..6 {
+                f[k] += m[k];
+            }
+        }
+        let a = &self.low_frequency_added_mass;
+        let (m11, m22) = (self.mass_matrix[0][0] + a[0][0], self.mass_matrix[1][1] + a[1][1]);
+        f[0] += m22 * nu[1] * nu[5];
+        f[1] -= m11 * nu[0] * nu[5];
+        Ok(f)
+    }
+
+    /// Earth accelerations from the heading-frame load minus memory.
+    pub fn earth_acceleration(&self, eta: &[f64], eta_dot: &[f64], load: &[f64; 6]) -> [f64; 6] {
+        let nu = Self::heading_frame_velocity(eta, eta_dot);
+        let mut a = [0.0; 6];
+        for i in 0..6 {
+            for j in 0..6 {
+                a[i] += self.inverse_mass[i][j] * load[j];
+            }
+        }
+        let (s, c) = eta[5].sin_cos();
+        let r = nu[5];
+        [
+            c * a[0] - s * a[1] - r * (s * nu[0] + c * nu[1]),
+            s * a[0] + c * a[1] + r * (c * nu[0] - s * nu[1]),
+            a[2],
+            a[3],
+            a[4],
+            a[5],
+        ]
+    }
+
+    /// Energy of the body: ½ νᵀ(M + A∞)ν + ½ η_hᵀ C η_h + the mooring's, J.
+    pub fn energy(&self, eta: &[f64], eta_dot: &[f64]) -> Result<f64> {
+        let nu = Self::heading_frame_velocity(eta, eta_dot);
+        let m = self.total_mass();
+        let eh = [0.0, 0.0, eta[2], eta[3], eta[4], 0.0];
+        let mut e = 0.0;
+        for i in 0..6 {
+            for j in 0..6 {
+                e += 0.5 * nu[i] * m[i][j] * nu[j];
+                e += 0.5 * eh[i] * self.hydrostatic_stiffness[i][j] * eh[j];
+            }
+        }
+        let pose = Self::pose(eta);
+        for el in &self.mooring {
+            e += el.energy(&pose)?;
+        }
+        Ok(e)
+    }
+}

@@ -1,0 +1,316 @@
+//! Time integration of the 6-DOF model ([`super::model`]): classical RK4
+//! at a fixed step h on the state
+//!
+//! y = [η (6), η̇ (6), η̄ slow x(1), x(2), ψ (3), W_rad (1), z (memory states)],
+//!
+//! W_rad = ∫ μ·ν dt the energy the radiation memory force μ takes from the
+//! body (radiated), for the energy balance.
+//!
+//! **Memory force.** State space: μ_i = Σ_pairs Σ_poles r z (2 Re(r z) for a
+//! conjugate pair) with z' = p z + ν_j, integrated with the rest (RK4 is
+//! stable for |p| h < 2.78: the step is refused above 2.5).
+//! Direct convolution (reference): at an RK4 stage at t_n + c h (c = 0, ½, 1),
+//! μ(t_n + ch) = h Σ_m w_m K(t_n − t_m + ch) ν_m + (ch/2)[K(ch) ν_n + K(0) ν_stage],
+//! the trapezoid rule over the stored step velocities ν_m within the
+//! memory length (w = ½ at the ends) plus the part of the current step,
+//! with K tabulated every h/2.
+
+#![allow(clippy::needless_range_loop)] // index loops mirror the matrix algebra.
+
+use moorsim_core::error::{Error, Result};
+use moorsim_hydro::Matrix6;
+
+use super::model::{CumminsModel, MemoryMethod};
+
+/// Settings of one simulation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimulationSettings {
+    /// Time step h, s.
+    pub dt_s: f64,
+    /// Duration, s.
+    pub duration_s: f64,
+    /// Keep every n-th step in the record.
+    pub output_every: usize,
+}
+
+/// Initial state.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct InitialState {
+    /// η(0): G in earth axes, roll, pitch, yaw.
+    pub eta: [f64; 6],
+    /// η̇(0).
+    pub eta_dot: [f64; 6],
+}
+
+/// The simulated record.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeDomainRecord {
+    /// Sample interval, s.
+    pub dt_s: f64,
+    /// η at each sample (x(1), x(2), x(3) of G, φ, θ, ψ).
+    pub eta: Vec<[f64; 6]>,
+    /// η̇ at each sample.
+    pub eta_dot: Vec<[f64; 6]>,
+    /// Tension of each mooring element at each sample, N.
+    pub tensions_n: Vec<Vec<f64>>,
+    /// Body energy (kinetic + hydrostatic + mooring), J.
+    pub energy_j: Vec<f64>,
+    /// Energy taken by the radiation memory since t = 0, J.
+    pub radiated_j: Vec<f64>,
+}
+
+impl TimeDomainRecord {
+    /// Time of sample k, s.
+    pub fn time_s(&self, k: usize) -> f64 {
+        k as f64 * self.dt_s
+    }
+
+    /// One DOF's record.
+    pub fn dof(&self, k: usize) -> Vec<f64> {
+        self.eta.iter().map(|e| e[k]).collect()
+    }
+
+    /// The earth position of the body point `point_body_m` (from G, body
+    /// axes) at each sample (a fairlead, the turret, a deck point).
+    pub fn point_motion(&self, point_body_m: [f64; 3]) -> Vec<[f64; 3]> {
+        self.eta
+            .iter()
+            .map(|e| CumminsModel::pose(e).point(point_body_m))
+            .collect()
+    }
+
+    /// Tension record of element `k`.
+    pub fn tension(&self, k: usize) -> Vec<f64> {
+        self.tensions_n.iter().map(|t| t[k]).collect()
+    }
+}
+
+/// Layout of the state vector.
+const ETA: usize = 0;
+const ETA_DOT: usize = 6;
+const SLOW: usize = 12;
+const RADIATED: usize = 15;
+const MEMORY: usize = 16;
+
+/// Velocity history and K table for the direct convolution.
+struct Direct {
+    kernel_half: Vec<Matrix6>,
+    history: Vec<[f64; 6]>,
+    n_memory: usize,
+    dt: f64,
+}
+
+impl Direct {
+    /// μ at stage offset `half_steps` (0, 1, 2 = c·2) for the stage velocity.
+    fn force(&self, half_steps: usize, nu_stage: &[f64; 6]) -> [f64; 6] {
+        let n = self.history.len();
+        let mut mu = [0.0; 6];
+        let first = n.saturating_sub(self.n_memory + 1);
+        for m in first..n {
+            let lag = 2 * (n - 1 - m) + half_steps;
+            if lag >= self.kernel_half.len() {
+                continue;
+            }
+            let w = if m == first || m == n - 1 { 0.5 } else { 1.0 } * self.dt;
+            let k = &self.kernel_half[lag];
+            let v = &self.history[m];
+            for i in 0..6 {
+                let mut s = 0.0;
+                for j in 0..6 {
+                    s += k[i][j] * v[j];
+                }
+                mu[i] += w * s;
+            }
+        }
+        if half_steps > 0 {
+            let c = 0.5 * half_steps as f64 * self.dt;
+            let (k_c, k_0) = (&self.kernel_half[half_steps], &self.kernel_half[0]);
+            let v_n = &self.history[n - 1];
+            for i in 0..6 {
+                for j in 0..6 {
+                    mu[i] += 0.5 * c * (k_c[i][j] * v_n[j] + k_0[i][j] * nu_stage[j]);
+                }
+            }
+        }
+        mu
+    }
+}
+
+/// Memory force from the state-space states.
+fn state_space_force(model: &CumminsModel, z: &[f64], dz: &mut [f64], nu: &[f64; 6]) -> [f64; 6] {
+    let mut mu = [0.0; 6];
+    let mut k = 0;
+    for pair in &model.state_space.pairs {
+        let (i, j) = pair.dofs;
+        for p in &pair.poles {
+            if p.pole.im > 0.0 {
+                let (zr, zi) = (z[k], z[k + 1]);
+                mu[i] += 2.0 * (p.residue.re * zr - p.residue.im * zi);
+                dz[k] = p.pole.re * zr - p.pole.im * zi + nu[j];
+                dz[k + 1] = p.pole.im * zr + p.pole.re * zi;
+                k += 2;
+            } else {
+                mu[i] += p.residue.re * z[k];
+                dz[k] = p.pole.re * z[k] + nu[j];
+                k += 1;
+            }
+        }
+    }
+    mu
+}
+
+/// dy/dt at time t (stage `half_steps` of the current step).
+fn derivative(
+    model: &CumminsModel,
+    direct: Option<&Direct>,
+    half_steps: usize,
+    t: f64,
+    y: &[f64],
+    dy: &mut [f64],
+) -> Result<()> {
+    let eta = &y[ETA..ETA + 6];
+    let eta_dot = &y[ETA_DOT..ETA_DOT + 6];
+    let nu = CumminsModel::heading_frame_velocity(eta, eta_dot);
+    let mu = match (model.memory, direct) {
+        (MemoryMethod::StateSpace, _) => {
+            let (z, dz) = (&y[MEMORY..], &mut dy[MEMORY..]);
+            state_space_force(model, z, dz, &nu)
+        }
+        (MemoryMethod::Direct, Some(d)) => d.force(half_steps, &nu),
+        _ => [0.0; 6],
+    };
+    let mut load = model.external_load(t, eta, eta_dot, &y[SLOW..SLOW + 3])?;
+    for k in 0..6 {
+        load[k] -= mu[k];
+    }
+    let acc = model.earth_acceleration(eta, eta_dot, &load);
+    for k in 0..6 {
+        dy[ETA + k] = eta_dot[k];
+        dy[ETA_DOT + k] = acc[k];
+    }
+    let ts = model.slow_time_constant_s;
+    for (k, e) in [0usize, 1, 5].into_iter().enumerate() {
+        dy[SLOW + k] = (eta[e] - y[SLOW + k]) / ts;
+    }
+    dy[RADIATED] = (0..6).map(|k| mu[k] * nu[k]).sum();
+    Ok(())
+}
+
+/// Simulate the model from `initial`.
+pub fn simulate(model: &CumminsModel, initial: InitialState, settings: SimulationSettings) -> Result<TimeDomainRecord> {
+    let h = settings.dt_s;
+    if !(h > 0.0 && settings.duration_s > h && settings.output_every >= 1) {
+        return Err(Error::invalid(
+            "time-domain settings",
+            format!(
+                "need dt_s > 0, duration_s > dt_s and output_every >= 1 (got {h}, {}, {})",
+                settings.duration_s, settings.output_every
+            ),
+        ));
+    }
+    if !(model.slow_time_constant_s > 0.0) {
+        return Err(Error::invalid("slow_time_constant_s", "must be > 0"));
+    }
+    if model.memory == MemoryMethod::StateSpace && model.state_space.fastest_pole_rad_s * h > 2.5 {
+        return Err(Error::invalid(
+            "dt_s",
+            format!(
+                "{h} s is too long for the fastest memory pole ({:.2} rad/s): RK4 needs |p| dt < 2.5; use dt_s <= {:.3}",
+                model.state_space.fastest_pole_rad_s,
+                2.5 / model.state_space.fastest_pole_rad_s
+            ),
+        ));
+    }
+    let n_steps = (settings.duration_s / h).round() as usize;
+    let n_mem = if model.memory == MemoryMethod::StateSpace {
+        model.state_space.n_states
+    } else {
+        0
+    };
+    let n = MEMORY + n_mem;
+    let mut y = vec![0.0; n];
+    y[ETA..ETA + 6].copy_from_slice(&initial.eta);
+    y[ETA_DOT..ETA_DOT + 6].copy_from_slice(&initial.eta_dot);
+    y[SLOW] = initial.eta[0];
+    y[SLOW + 1] = initial.eta[1];
+    y[SLOW + 2] = initial.eta[5];
+    let mut direct = (model.memory == MemoryMethod::Direct).then(|| {
+        let memory = model.retardation.options.memory_s;
+        let n_half = (2.0 * memory / h).floor() as usize + 3;
+        Direct {
+            kernel_half: (0..n_half).map(|m| model.retardation.kernel(0.5 * m as f64 * h)).collect(),
+            history: Vec::with_capacity(n_steps + 1),
+            n_memory: (memory / h).floor() as usize,
+            dt: h,
+        }
+    });
+    let mut record = TimeDomainRecord {
+        dt_s: h * settings.output_every as f64,
+        eta: Vec::new(),
+        eta_dot: Vec::new(),
+        tensions_n: Vec::new(),
+        energy_j: Vec::new(),
+        radiated_j: Vec::new(),
+    };
+    let mut k1 = vec![0.0; n];
+    let mut k2 = vec![0.0; n];
+    let mut k3 = vec![0.0; n];
+    let mut k4 = vec![0.0; n];
+    let mut tmp = vec![0.0; n];
+    for step in 0..=n_steps {
+        let t = step as f64 * h;
+        if let Some(d) = direct.as_mut() {
+            d.history
+                .push(CumminsModel::heading_frame_velocity(&y[ETA..ETA + 6], &y[ETA_DOT..ETA_DOT + 6]));
+        }
+        if step % settings.output_every == 0 {
+            push_sample(model, &y, &mut record)?;
+        }
+        if step == n_steps {
+            break;
+        }
+        let d = direct.as_ref();
+        derivative(model, d, 0, t, &y, &mut k1)?;
+        for i in 0..n {
+            tmp[i] = y[i] + 0.5 * h * k1[i];
+        }
+        derivative(model, d, 1, t + 0.5 * h, &tmp, &mut k2)?;
+        for i in 0..n {
+            tmp[i] = y[i] + 0.5 * h * k2[i];
+        }
+        derivative(model, d, 1, t + 0.5 * h, &tmp, &mut k3)?;
+        for i in 0..n {
+            tmp[i] = y[i] + h * k3[i];
+        }
+        derivative(model, d, 2, t + h, &tmp, &mut k4)?;
+        for i in 0..n {
+            y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        if y.iter().any(|v| !v.is_finite()) {
+            return Err(Error::NoConvergence {
+                what: format!("6-DOF simulation of `{}`", model.name),
+                reason: format!(
+                    "the state became non-finite at t = {:.2} s (reduce dt_s, or check the mooring and the loads)",
+                    t + h
+                ),
+            });
+        }
+    }
+    Ok(record)
+}
+
+fn push_sample(model: &CumminsModel, y: &[f64], record: &mut TimeDomainRecord) -> Result<()> {
+    let eta: [f64; 6] = std::array::from_fn(|k| y[ETA + k]);
+    let eta_dot: [f64; 6] = std::array::from_fn(|k| y[ETA_DOT + k]);
+    let tensions = if model.mooring.is_empty() {
+        Vec::new()
+    } else {
+        model.mooring_load(&eta)?.1
+    };
+    record.energy_j.push(model.energy(&eta, &eta_dot)?);
+    record.radiated_j.push(y[RADIATED]);
+    record.eta.push(eta);
+    record.eta_dot.push(eta_dot);
+    record.tensions_n.push(tensions);
+    Ok(())
+}

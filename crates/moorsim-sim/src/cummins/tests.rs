@@ -1,0 +1,135 @@
+//! Unit tests against an analytic radiation model: K(s) = c s/(s² + 2ζω₀s + ω₀²),
+//! so B(ω) = 2cζω₀ω²/D, A(ω) − A∞ = c(ω₀² − ω²)/D, D = (ω₀² − ω²)² + (2ζω₀ω)²,
+//! K(t) = c e^{−σt}(cos ω_d t − (σ/ω_d) sin ω_d t), σ = ζω₀, ω_d = ω₀√(1 − ζ²).
+
+use super::*;
+use moorsim_hydro::HydroDb;
+use num_complex::Complex64;
+
+const C: f64 = 1.0e6;
+const W0: f64 = 1.0;
+const ZETA: f64 = 0.2;
+const A_INF: f64 = 5.0e6;
+
+fn analytic_db() -> HydroDb {
+    let omega: Vec<f64> = (1..=80).map(|k| 0.05 * k as f64).collect();
+    let mut db = HydroDb::new("analytic", "test", omega.clone(), vec![180.0]);
+    for i in 0..6 {
+        db.mass_matrix[i][i] = 1.0e7;
+    }
+    for (k, w) in omega.iter().enumerate() {
+        let d = (W0 * W0 - w * w).powi(2) + (2.0 * ZETA * W0 * w).powi(2);
+        db.radiation_damping[k][2][2] = 2.0 * C * ZETA * W0 * w * w / d;
+        db.added_mass[k][2][2] = A_INF + C * (W0 * W0 - w * w) / d;
+    }
+    db
+}
+
+fn analytic_kernel(t: f64) -> f64 {
+    let s = ZETA * W0;
+    let wd = W0 * (1.0 - ZETA * ZETA).sqrt();
+    C * (-s * t).exp() * ((wd * t).cos() - s / wd * (wd * t).sin())
+}
+
+/// K(t) from the piecewise-linear B(ω) up to 4 rad/s with the ω⁻² tail
+/// (this B's own asymptote) within 1 % of K(0) = c at every t: the
+/// interpolation error of B is O(Δω² B''/8) ≈ 0.8 % of B at the peak,
+/// spread over the whole transform; the tail beyond 20 ω_N is < 0.3 %.
+/// A∞ by Ogilvie's relation within 1 % of the scale c/ω₀² of A(ω) − A∞.
+#[test]
+fn retardation_and_ogilvie_match_the_analytic_model() {
+    let db = analytic_db();
+    let options = RetardationOptions {
+        tail: HighFrequencyTail::PowerLaw(2.0),
+        force_ogilvie: true,
+        ..RetardationOptions::default()
+    };
+    let r = Retardation::from_db(&db, options).unwrap();
+    let mut worst: f64 = 0.0;
+    for m in 0..400 {
+        let t = 0.1 * m as f64;
+        worst = worst.max((r.kernel(t)[2][2] - analytic_kernel(t)).abs());
+    }
+    println!("K(t) worst error {:.3} % of K(0)", 100.0 * worst / C);
+    assert!(worst < 0.01 * C);
+    let a = r.infinite_added_mass[2][2];
+    println!("Ogilvie A∞ {a:.4e} vs {A_INF:.4e} ({:+.3} % of c/ω₀²)", 100.0 * (a - A_INF) / C);
+    assert!((a - A_INF).abs() < 0.01 * C / (W0 * W0));
+    let check = r.check(&db);
+    println!(
+        "rebuilt: A error {:.3} %, B error {:.3} %",
+        100.0 * check.added_mass_error[2][2],
+        100.0 * check.damping_error[2][2]
+    );
+    assert!(check.warnings().is_empty(), "{:?}", check.warnings());
+}
+
+/// The state-space fit of the same data finds the one pole pair
+/// −σ ± iω_d and the residue within 0.5 % (exact data of a second-order
+/// model: only the round-off of the least squares remains), R² > 0.999.
+#[test]
+fn state_space_fit_recovers_the_analytic_poles() {
+    let db = analytic_db();
+    let r = Retardation::from_db(&db, RetardationOptions::default()).unwrap();
+    let ss = StateSpaceMemory::fit(&db.omega_rad_s, &db.added_mass, &db.radiation_damping, &r, FitOptions::default())
+        .unwrap();
+    assert_eq!(ss.pairs.len(), 1, "only heave–heave is non-zero");
+    let fit = &ss.pairs[0];
+    println!("order {} R² {:.6} poles {:?}", fit.order, fit.r_squared, fit.poles);
+    assert_eq!(fit.order, 2);
+    assert!(fit.r_squared > 0.999);
+    let p = fit.poles[0].pole;
+    let want = Complex64::new(-ZETA * W0, W0 * (1.0 - ZETA * ZETA).sqrt());
+    assert!((p - want).norm() < 0.005 * W0, "{p} vs {want}");
+    for m in 0..100 {
+        let t = 0.3 * m as f64;
+        assert!((fit.kernel(t) - analytic_kernel(t)).abs() < 0.005 * C, "t = {t}");
+    }
+}
+
+/// Poles are always in the left half-plane, even for data a stable model
+/// cannot match exactly (noise added).
+#[test]
+fn fitted_poles_are_stable_for_noisy_data() {
+    let mut db = analytic_db();
+    for (k, b) in db.radiation_damping.iter_mut().enumerate() {
+        b[2][2] *= 1.0 + 0.05 * ((k * 7919) % 13) as f64 / 13.0;
+    }
+    let r = Retardation::from_db(&db, RetardationOptions::default()).unwrap();
+    let ss = StateSpaceMemory::fit(&db.omega_rad_s, &db.added_mass, &db.radiation_damping, &r, FitOptions::default())
+        .unwrap();
+    for pair in &ss.pairs {
+        for p in &pair.poles {
+            assert!(p.pole.re < 0.0, "unstable pole {}", p.pole);
+        }
+    }
+}
+
+/// A narrow-band Gaussian record (200 components in 0.95–1.05 rad/s,
+/// pseudo-random phases): its peaks are near-Rayleigh, so the Weibull
+/// shape is 2 within 0.3 (the fit of ~1 500 peaks scatters by ~0.1, the
+/// band's finite width lowers the smallest peaks) and the two MPMs agree
+/// within 10 %.
+#[test]
+fn extremes_of_a_narrow_band_record() {
+    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut next = || {
+        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        moorsim_waves::synthesis::unit_interval_from_u64(state)
+    };
+    let comps: Vec<(f64, f64)> = (0..200)
+        .map(|j| (0.95 + 0.0005 * j as f64, 2.0 * std::f64::consts::PI * next()))
+        .collect();
+    let x: Vec<f64> = (0..20_000)
+        .map(|k| {
+            let t = 0.5 * k as f64;
+            comps.iter().map(|(w, p)| (w * t + p).cos() / 100f64.sqrt()).sum()
+        })
+        .collect();
+    let e = extremes::Extremes::of("test", &x).unwrap();
+    println!("{e:?}");
+    assert!((e.weibull_shape - 2.0).abs() < 0.3);
+    assert!((e.mpm_weibull - e.mpm_rayleigh).abs() < 0.1 * e.mpm_rayleigh);
+    let (mu, b) = gumbel_mpm(&[3.0, 3.2, 3.4, 3.1]).unwrap();
+    assert!(mu < 3.175 && b > 0.0);
+}

@@ -59,7 +59,10 @@ impl Extremes {
         if p.len() < 10 {
             return Err(Error::invalid(
                 what,
-                format!("has {} peaks; the extreme-value fits need at least 10 (simulate longer)", p.len()),
+                format!(
+                    "has {} peaks; the extreme-value fits need at least 10 (simulate longer)",
+                    p.len()
+                ),
             ));
         }
         let (m, s) = (mean(x), std_dev(x));

@@ -116,7 +116,11 @@ pub fn centre_of_gravity(mass_matrix: &Matrix6) -> Result<[f64; 3]> {
             "mass_matrix[0][0] is not > 0: the 6-DOF model needs the rigid-body mass",
         ));
     }
-    Ok([mass_matrix[1][5] / m, -mass_matrix[0][5] / m, mass_matrix[0][4] / m])
+    Ok([
+        mass_matrix[1][5] / m,
+        -mass_matrix[0][5] / m,
+        mass_matrix[0][4] / m,
+    ])
 }
 
 /// Options for building the model from a database.

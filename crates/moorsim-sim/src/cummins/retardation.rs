@@ -8,12 +8,13 @@
 //!   of each linear piece is exact (no quadrature error). Beyond the
 //!   database's last frequency ω_N the high-frequency tail is
 //!   [`HighFrequencyTail::Truncate`] (B = 0) or
-//!   [`HighFrequencyTail::PowerLaw`] B(ω) = B(ω_N)(ω_N/ω)^n, integrated on
+//!   [`HighFrequencyTail::PowerLaw`] B(ω) = B(ω_N)(ω_N/ω)^n (default n = 2), integrated on
 //!   linear pieces of ω_N/20 up to 20 ω_N (the rest is below
 //!   B(ω_N) ω_N 20^{1−n}/(n−1)).
 //! * A∞: the database's value when the solver gives it, else Ogilvie's
 //!   relation A(ω) = A∞ − (1/ω) ∫₀^∞ K(t) sin ωt dt (eq. 18) solved for A∞
-//!   at every database frequency and averaged.
+//!   at every database frequency and averaged; either is symmetrised
+//!   (½(A∞ + A∞ᵀ), zero forward speed).
 //! * The check: B̃(ω) = ∫₀^T K cos ωt dt and Ã(ω) = A∞ − (1/ω)∫₀^T K sin ωt dt
 //!   (trapezoid on K, memory length T) against the database; the error of
 //!   each DOF pair is max_ω |Ã − A| (resp. B) over √(max|X_ii| max|X_jj|),
@@ -64,10 +65,10 @@ pub struct RetardationOptions {
 }
 
 impl Default for RetardationOptions {
-    /// Truncated tail, 60 s memory, 0.05 s samples, A∞ from the database.
+    /// ω⁻² tail, 60 s memory, 0.05 s samples, A∞ from the database.
     fn default() -> Self {
         RetardationOptions {
-            tail: HighFrequencyTail::Truncate,
+            tail: HighFrequencyTail::PowerLaw(2.0),
             memory_s: 60.0,
             dt_s: 0.05,
             force_ogilvie: false,
@@ -160,6 +161,11 @@ impl Retardation {
                 r.infinite_added_mass_source = InfiniteAddedMassSource::Ogilvie;
             }
         }
+        // A∞ is symmetric at zero speed; a panel method's is to its
+        // discretisation error, and the asymmetric part would make the
+        // inertia non-conservative.
+        let a = r.infinite_added_mass;
+        r.infinite_added_mass = std::array::from_fn(|i| std::array::from_fn(|j| 0.5 * (a[i][j] + a[j][i])));
         Ok(r)
     }
 

@@ -184,10 +184,8 @@ fn derivative(
         load[k] -= mu[k];
     }
     let acc = model.earth_acceleration(eta, eta_dot, &load);
-    for k in 0..6 {
-        dy[ETA + k] = eta_dot[k];
-        dy[ETA_DOT + k] = acc[k];
-    }
+    dy[ETA..ETA + 6].copy_from_slice(eta_dot);
+    dy[ETA_DOT..ETA_DOT + 6].copy_from_slice(&acc);
     let ts = model.slow_time_constant_s;
     for (k, e) in [0usize, 1, 5].into_iter().enumerate() {
         dy[SLOW + k] = (eta[e] - y[SLOW + k]) / ts;
@@ -197,7 +195,11 @@ fn derivative(
 }
 
 /// Simulate the model from `initial`.
-pub fn simulate(model: &CumminsModel, initial: InitialState, settings: SimulationSettings) -> Result<TimeDomainRecord> {
+pub fn simulate(
+    model: &CumminsModel,
+    initial: InitialState,
+    settings: SimulationSettings,
+) -> Result<TimeDomainRecord> {
     let h = settings.dt_s;
     if !(h > 0.0 && settings.duration_s > h && settings.output_every >= 1) {
         return Err(Error::invalid(
@@ -238,7 +240,9 @@ pub fn simulate(model: &CumminsModel, initial: InitialState, settings: Simulatio
         let memory = model.retardation.options.memory_s;
         let n_half = (2.0 * memory / h).floor() as usize + 3;
         Direct {
-            kernel_half: (0..n_half).map(|m| model.retardation.kernel(0.5 * m as f64 * h)).collect(),
+            kernel_half: (0..n_half)
+                .map(|m| model.retardation.kernel(0.5 * m as f64 * h))
+                .collect(),
             history: Vec::with_capacity(n_steps + 1),
             n_memory: (memory / h).floor() as usize,
             dt: h,
@@ -260,8 +264,10 @@ pub fn simulate(model: &CumminsModel, initial: InitialState, settings: Simulatio
     for step in 0..=n_steps {
         let t = step as f64 * h;
         if let Some(d) = direct.as_mut() {
-            d.history
-                .push(CumminsModel::heading_frame_velocity(&y[ETA..ETA + 6], &y[ETA_DOT..ETA_DOT + 6]));
+            d.history.push(CumminsModel::heading_frame_velocity(
+                &y[ETA..ETA + 6],
+                &y[ETA_DOT..ETA_DOT + 6],
+            ));
         }
         if step % settings.output_every == 0 {
             push_sample(model, &y, &mut record)?;

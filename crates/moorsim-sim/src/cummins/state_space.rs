@@ -21,7 +21,9 @@
 //! **Order.** The smallest number of poles, 2, 4, … up to
 //! [`FitOptions::max_order`], whose fit reaches the coefficient of
 //! determination R² = 1 − Σ|K̂ − K|² / Σ|K − mean K|² ≥
-//! [`FitOptions::r_squared`] (Perez & Fossen's criterion, 0.99 by default).
+//! [`FitOptions::r_squared`] (Perez & Fossen's criterion; 0.99999 by default:
+//! with 0.999 the box barge's roll RAO was 1.9 % off the database's, with
+//! 0.9999 its sway 1.1 %).
 //!
 //! **The memory states.** For each pole, z' = p z + ẋ_j, and the force of
 //! the pair is Σ_k r_k z_k (2 Re(r z) for a conjugate pair, one complex
@@ -50,11 +52,11 @@ pub struct FitOptions {
 }
 
 impl Default for FitOptions {
-    /// R² ≥ 0.99, at most 12 poles, pairs below 1e-3 of their scale dropped.
+    /// R² ≥ 0.99999, at most 30 poles, pairs below 1e-3 of their scale dropped.
     fn default() -> Self {
         FitOptions {
-            r_squared: 0.99,
-            max_order: 12,
+            r_squared: 0.99999,
+            max_order: 30,
             negligible: 1e-3,
         }
     }
@@ -177,7 +179,12 @@ impl StateSpaceMemory {
 }
 
 /// The smallest order reaching the R² target (or the best one tried).
-pub fn fit_pair(omega_rad_s: &[f64], h: &[Complex64], dofs: (usize, usize), options: FitOptions) -> Result<PairFit> {
+pub fn fit_pair(
+    omega_rad_s: &[f64],
+    h: &[Complex64],
+    dofs: (usize, usize),
+    options: FitOptions,
+) -> Result<PairFit> {
     let mut best: Option<PairFit> = None;
     let mut order = 2;
     while order <= options.max_order.max(2) {
@@ -228,13 +235,23 @@ fn lstsq(rows: &[Vec<Complex64>], rhs: &[Complex64]) -> Result<Vec<f64>> {
     let m = rows.len();
     // Column scaling for conditioning.
     let norms: Vec<f64> = (0..n)
-        .map(|c| rows.iter().map(|r| r[c].norm_sqr()).sum::<f64>().sqrt().max(1e-300))
+        .map(|c| {
+            rows.iter()
+                .map(|r| r[c].norm_sqr())
+                .sum::<f64>()
+                .sqrt()
+                .max(1e-300)
+        })
         .collect();
     let a = Mat::<f64>::from_fn(2 * m, n, |r, c| {
         let v = rows[r / 2][c] / norms[c];
         if r % 2 == 0 { v.re } else { v.im }
     });
-    let b = Mat::<f64>::from_fn(2 * m, 1, |r, _| if r % 2 == 0 { rhs[r / 2].re } else { rhs[r / 2].im });
+    let b = Mat::<f64>::from_fn(
+        2 * m,
+        1,
+        |r, _| if r % 2 == 0 { rhs[r / 2].re } else { rhs[r / 2].im },
+    );
     let x = a.qr().solve_lstsq(&b);
     let out: Vec<f64> = (0..n).map(|c| x[(c, 0)] / norms[c]).collect();
     if out.iter().any(|v| !v.is_finite()) {

@@ -53,7 +53,10 @@ fn retardation_and_ogilvie_match_the_analytic_model() {
     println!("K(t) worst error {:.3} % of K(0)", 100.0 * worst / C);
     assert!(worst < 0.01 * C);
     let a = r.infinite_added_mass[2][2];
-    println!("Ogilvie A∞ {a:.4e} vs {A_INF:.4e} ({:+.3} % of c/ω₀²)", 100.0 * (a - A_INF) / C);
+    println!(
+        "Ogilvie A∞ {a:.4e} vs {A_INF:.4e} ({:+.3} % of c/ω₀²)",
+        100.0 * (a - A_INF) / C
+    );
     assert!((a - A_INF).abs() < 0.01 * C / (W0 * W0));
     let check = r.check(&db);
     println!(
@@ -65,17 +68,32 @@ fn retardation_and_ogilvie_match_the_analytic_model() {
 }
 
 /// The state-space fit of the same data finds the one pole pair
-/// −σ ± iω_d and the residue within 0.5 % (exact data of a second-order
-/// model: only the round-off of the least squares remains), R² > 0.999.
+/// −σ ± iω_d within 0.5 % of ω₀ and K(t) within 0.5 % of c (exact data of
+/// a second-order model but for the Ogilvie A∞), R² > 0.999.
 #[test]
 fn state_space_fit_recovers_the_analytic_poles() {
     let db = analytic_db();
     let r = Retardation::from_db(&db, RetardationOptions::default()).unwrap();
-    let ss = StateSpaceMemory::fit(&db.omega_rad_s, &db.added_mass, &db.radiation_damping, &r, FitOptions::default())
-        .unwrap();
+    // R² target 0.9999: the database has no A∞, so Ogilvie's (−0.02 % of
+    // c/ω₀² off) enters K(iω) = B + iω(A − A∞) and caps the exact model's R².
+    let options = FitOptions {
+        r_squared: 0.9999,
+        ..FitOptions::default()
+    };
+    let ss = StateSpaceMemory::fit(
+        &db.omega_rad_s,
+        &db.added_mass,
+        &db.radiation_damping,
+        &r,
+        options,
+    )
+    .unwrap();
     assert_eq!(ss.pairs.len(), 1, "only heave–heave is non-zero");
     let fit = &ss.pairs[0];
-    println!("order {} R² {:.6} poles {:?}", fit.order, fit.r_squared, fit.poles);
+    println!(
+        "order {} R² {:.6} poles {:?}",
+        fit.order, fit.r_squared, fit.poles
+    );
     assert_eq!(fit.order, 2);
     assert!(fit.r_squared > 0.999);
     let p = fit.poles[0].pole;
@@ -96,8 +114,14 @@ fn fitted_poles_are_stable_for_noisy_data() {
         b[2][2] *= 1.0 + 0.05 * ((k * 7919) % 13) as f64 / 13.0;
     }
     let r = Retardation::from_db(&db, RetardationOptions::default()).unwrap();
-    let ss = StateSpaceMemory::fit(&db.omega_rad_s, &db.added_mass, &db.radiation_damping, &r, FitOptions::default())
-        .unwrap();
+    let ss = StateSpaceMemory::fit(
+        &db.omega_rad_s,
+        &db.added_mass,
+        &db.radiation_damping,
+        &r,
+        FitOptions::default(),
+    )
+    .unwrap();
     for pair in &ss.pairs {
         for p in &pair.poles {
             assert!(p.pole.re < 0.0, "unstable pole {}", p.pole);
@@ -114,7 +138,9 @@ fn fitted_poles_are_stable_for_noisy_data() {
 fn extremes_of_a_narrow_band_record() {
     let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
     let mut next = || {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         moorsim_waves::synthesis::unit_interval_from_u64(state)
     };
     let comps: Vec<(f64, f64)> = (0..200)

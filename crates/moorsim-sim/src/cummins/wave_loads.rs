@@ -70,7 +70,10 @@ pub fn directional_weights(
     let raw: Vec<(f64, f64)> = (0..n_directions)
         .map(|k| {
             let off = -half_width_rad + (k as f64 + 0.5) * d;
-            (mean_direction_rad + off, (0.5 * off).cos().powf(2.0 * spreading_s))
+            (
+                mean_direction_rad + off,
+                (0.5 * off).cos().powf(2.0 * spreading_s),
+            )
         })
         .collect();
     let total: f64 = raw.iter().map(|r| r.1).sum();
@@ -125,7 +128,9 @@ fn full_circle(db: &HydroDb) -> Result<Vec<(f64, Vec<[Complex64; 6]>)>> {
             .map(|(h, t)| {
                 (
                     norm(-h),
-                    t.iter().map(|x| std::array::from_fn(|k| x[k] * sign[k])).collect(),
+                    t.iter()
+                        .map(|x| std::array::from_fn(|k| x[k] * sign[k]))
+                        .collect(),
                 )
             })
             .collect();
@@ -147,7 +152,11 @@ impl FirstOrderWaveLoads {
         let n = grid.len();
         if n > 1 {
             for k in 0..n {
-                let next = if k + 1 < n { grid[k + 1].0 } else { grid[0].0 + 2.0 * PI };
+                let next = if k + 1 < n {
+                    grid[k + 1].0
+                } else {
+                    grid[0].0 + 2.0 * PI
+                };
                 let gap = (next - grid[k].0).to_degrees();
                 if gap > MAX_HEADING_GAP_DEG + 1e-9 {
                     return Err(Error::invalid(

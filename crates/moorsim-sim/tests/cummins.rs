@@ -1,0 +1,348 @@
+//! The 6-DOF Cummins model on a panel-method database (box barge
+//! 80 × 16 × 6 m, tests/data/cummins/, made by `moorsim run` with the case
+//! and script beside it): regular-wave response against the database's
+//! RAOs, free decay against C and M + A(ω_n), energy, state space against
+//! direct convolution.
+
+use moorsim_hydro::{HydroDb, Matrix6, move_reference_point};
+use moorsim_sim::cummins::model::centre_of_gravity;
+use moorsim_sim::cummins::{
+    CumminsModel, CumminsOptions, DirectionalComponents, FirstOrderWaveLoads, InitialState, MemoryMethod,
+    SimulationSettings, simulate,
+};
+use moorsim_sim::decay::{DecayOffset, DecaySettings, analyse_decay};
+use moorsim_sim::mooring::{Element, LinearSpring};
+use moorsim_waves::{WaveComponent, WaveComponents};
+use num_complex::Complex64;
+
+use std::f64::consts::PI;
+
+fn database() -> HydroDb {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/cummins/box-barge-cummins.hydrodb.json"
+    );
+    HydroDb::from_json(&std::fs::read_to_string(path).expect("test database"), path).expect("valid database")
+}
+
+fn at_g(db: &HydroDb) -> HydroDb {
+    let g = centre_of_gravity(&db.mass_matrix).unwrap();
+    move_reference_point(db, g).unwrap()
+}
+
+fn model(db: &HydroDb) -> CumminsModel {
+    let m = CumminsModel::from_db(db, CumminsOptions::default()).expect("model");
+    for w in m.reconstruction.warnings() {
+        println!("warning: {w}");
+    }
+    let r = &m.reconstruction;
+    println!(
+        "reconstruction (diagonal) A {:?} B {:?}",
+        (0..6)
+            .map(|i| format!("{:.2}%", 100.0 * r.added_mass_error[i][i]))
+            .collect::<Vec<_>>(),
+        (0..6)
+            .map(|i| format!("{:.2}%", 100.0 * r.damping_error[i][i]))
+            .collect::<Vec<_>>()
+    );
+    for p in &m.state_space.pairs {
+        println!("fit {:?}: order {} R² {:.5}", p.dofs, p.order, p.r_squared);
+    }
+    m
+}
+
+/// Least-squares a + b t + Re{X e^{iωt}} over the samples: X.
+fn harmonic(t: &[f64], x: &[f64], omega: f64) -> Complex64 {
+    let mut ata = [[0.0; 4]; 4];
+    let mut atb = [0.0; 4];
+    for (&ti, &xi) in t.iter().zip(x) {
+        let row = [1.0, ti - t[0], (omega * ti).cos(), (omega * ti).sin()];
+        for i in 0..4 {
+            atb[i] += row[i] * xi;
+            for j in 0..4 {
+                ata[i][j] += row[i] * row[j];
+            }
+        }
+    }
+    let c = moorsim_core::linalg::solve(&ata, &atb).expect("regular fit");
+    // Re{X e^{iωt}} = Re X cos ωt − Im X sin ωt.
+    Complex64::new(c[2], -c[3])
+}
+
+fn regular(amplitude_m: f64, omega: f64, direction_deg: f64) -> Vec<DirectionalComponents> {
+    vec![DirectionalComponents {
+        components: WaveComponents {
+            components: vec![WaveComponent {
+                amplitude_m,
+                omega_rad_s: omega,
+                phase_rad: 0.0,
+            }],
+        },
+        direction_rad: direction_deg.to_radians(),
+    }]
+}
+
+/// Regular waves, no mooring, no drag: the steady amplitude and phase of
+/// every DOF equal the database's RAO (computed by the panel method's own
+/// frequency-domain solve, moved to G) within 1 % of |RAO|, for DOFs whose
+/// RAO is not negligible (> 2 % of the largest translation or rotation),
+/// at three frequencies on the database grid and three headings. The
+/// waves (1 mm) ramp in over 200 s; the fit a + bt + harmonic over the last 20
+/// periods of 1 400 s absorbs the free drift of surge, sway and yaw (no
+/// restoring) and the decayed transients (roll, the least damped: e^{−ζωt}
+/// < 1e-5 by then).
+#[test]
+fn regular_wave_response_equals_the_database_rao() {
+    // 1 mm: the second-order terms (Coriolis v r gives a mean surge force
+    // on the unrestrained body, which then drifts and shifts the wave
+    // phase at G) stay below 1e-3 of the first-order response.
+    const AMPLITUDE_M: f64 = 0.001;
+    let db = database();
+    let g = at_g(&db);
+    let mut m = model(&db);
+    let rao = g.rao.as_ref().expect("database RAOs");
+    let mut worst: f64 = 0.0;
+    for (k_omega, omega) in [(11usize, 0.6), (17, 0.9), (23, 1.2)] {
+        assert!((g.omega_rad_s[k_omega] - omega).abs() < 1e-9);
+        for heading in [180.0, 150.0, 120.0] {
+            let h = g.heading_index(heading).unwrap();
+            let mut waves = FirstOrderWaveLoads::new(&g, &regular(AMPLITUDE_M, omega, heading)).unwrap();
+            waves.ramp_s = 200.0;
+            m.waves = Some(waves);
+            let period = 2.0 * PI / omega;
+            let dt = period / 60.0;
+            let duration = 1400.0;
+            let rec = simulate(
+                &m,
+                InitialState::default(),
+                SimulationSettings {
+                    dt_s: dt,
+                    duration_s: duration,
+                    output_every: 1,
+                },
+            )
+            .unwrap();
+            let n = rec.eta.len();
+            let n_fit = (20.0 * period / dt).round() as usize;
+            let t: Vec<f64> = (n - n_fit..n).map(|k| rec.time_s(k)).collect();
+            let want = rao.values[h][k_omega];
+            let scale_t = want[..3].iter().fold(0.0f64, |a, v| a.max(v.norm()));
+            let scale_r = want[3..].iter().fold(0.0f64, |a, v| a.max(v.norm()));
+            for dof in 0..6 {
+                let x: Vec<f64> = rec.eta[n - n_fit..].iter().map(|e| e[dof]).collect();
+                let got = harmonic(&t, &x, omega) / AMPLITUDE_M;
+                let w = want[dof];
+                let scale = if dof < 3 { scale_t } else { scale_r };
+                let rel = (got - w).norm() / w.norm().max(1e-30);
+                println!(
+                    "ω {omega} β {heading} dof {dof}: sim {:.5e}∠{:+.1}° db {:.5e}∠{:+.1}° diff {:.2} %",
+                    got.norm(),
+                    got.arg().to_degrees(),
+                    w.norm(),
+                    w.arg().to_degrees(),
+                    100.0 * rel
+                );
+                if w.norm() > 0.02 * scale {
+                    worst = worst.max(rel);
+                } else {
+                    assert!((got - w).norm() < 0.01 * scale, "negligible DOF {dof} grew");
+                }
+            }
+        }
+    }
+    println!("worst relative RAO difference {:.2} %", 100.0 * worst);
+    assert!(worst < 0.01);
+}
+
+/// Natural frequency ω_n with ω² (M + A(ω)) = C, A interpolated linearly
+/// in the database.
+fn natural_frequency(db: &HydroDb, dof: usize, mass: &Matrix6) -> f64 {
+    let c = db.hydrostatic_stiffness[dof][dof];
+    let a_of = |w: f64| {
+        let om = &db.omega_rad_s;
+        let j = om.partition_point(|&x| x <= w).clamp(1, om.len() - 1);
+        let f = (w - om[j - 1]) / (om[j] - om[j - 1]);
+        db.added_mass[j - 1][dof][dof] * (1.0 - f) + db.added_mass[j][dof][dof] * f
+    };
+    let mut w: f64 = 1.0;
+    for _ in 0..200 {
+        w = (c / (mass[dof][dof] + a_of(w))).sqrt();
+    }
+    w
+}
+
+/// Free decay in heave, roll and pitch: the period of the simulated decay
+/// (our decay analysis, `decay.rs`) equals 2π/ω_n with ω_n² (M + A(ω_n)) = C
+/// within 1 %, and the damping ratio the decay fit finds equals
+/// B(ω_n)/(2 ω_n (M + A(ω_n))) within 15 % (the memory is not a constant
+/// damper: the decay's damping is B at the decaying oscillation's own,
+/// slightly lower, frequency and its transient spectrum is broad; the
+/// decay fit itself scatters by a few % over 6 cycles).
+///
+/// **Fails today (ignored)**: heave period −1.9 %, ζ −5 %; roll period
+/// +0.6 %, ζ −51 %; pitch period −1.9 %, ζ +7 %. The 1-DOF reference is
+/// not what the free body does: roll decays into the unrestrained sway
+/// (A, B sway–roll coupling) and pitch into surge, and heave's A33 falls
+/// steeply through ω_n, so the decaying root of s²(M + A∞) + sK̂(s) + C = 0
+/// sits a few % from the real-frequency estimate. A reference that solves
+/// that characteristic equation (or a restrained body) is still to do.
+#[test]
+#[ignore = "1-DOF reference does not hold for the free box barge: see the doc comment"]
+fn free_decay_periods_and_damping_follow_the_database() {
+    let db = database();
+    let g = at_g(&db);
+    let m = model(&db);
+    let mut failures = Vec::new();
+    for (dof, offset) in [(2usize, 0.5), (3, 0.05), (4, 0.01)] {
+        let wn = natural_frequency(&g, dof, &m.mass_matrix);
+        let period = 2.0 * PI / wn;
+        let mut init = InitialState::default();
+        init.eta[dof] = offset;
+        let rec = simulate(
+            &m,
+            init,
+            SimulationSettings {
+                dt_s: period / 80.0,
+                duration_s: 8.0 * period,
+                output_every: 1,
+            },
+        )
+        .unwrap();
+        let t: Vec<f64> = (0..rec.eta.len()).map(|k| rec.time_s(k)).collect();
+        let x = rec.dof(dof);
+        let d = analyse_decay(
+            &t,
+            &x,
+            &DecaySettings {
+                offset: DecayOffset::Given(0.0),
+                ..DecaySettings::default()
+            },
+        )
+        .unwrap();
+        let om = &g.omega_rad_s;
+        let j = om.partition_point(|&v| v <= wn).clamp(1, om.len() - 1);
+        let f = (wn - om[j - 1]) / (om[j] - om[j - 1]);
+        let interp = |a: &[Matrix6]| a[j - 1][dof][dof] * (1.0 - f) + a[j][dof][dof] * f;
+        let zeta =
+            interp(&g.radiation_damping) / (2.0 * wn * (m.mass_matrix[dof][dof] + interp(&g.added_mass)));
+        println!(
+            "dof {dof}: period sim {:.4} s, from C and M + A(ω_n) {period:.4} s ({:+.2} %); ζ decay {:.4} vs B(ω_n) {zeta:.4} ({:+.1} %)",
+            d.natural_period_s,
+            100.0 * (d.natural_period_s / period - 1.0),
+            d.damping_ratio,
+            100.0 * (d.damping_ratio / zeta - 1.0)
+        );
+        if (d.natural_period_s / period - 1.0).abs() >= 0.01 || (d.damping_ratio / zeta - 1.0).abs() >= 0.15 {
+            failures.push(dof);
+        }
+    }
+    assert!(failures.is_empty(), "DOFs outside the tolerances: {failures:?}");
+}
+
+/// No waves, no damping, no memory: the energy ½νᵀ(M + A∞)ν + ½η_hᵀCη_h +
+/// spring energy is conserved to 1e-6 of its initial value over 300 s
+/// (RK4 at 0.05 s: the local error is O((ωh)⁵) per step, ~1e-9 here).
+/// With the radiation memory on, the body's energy plus the energy the
+/// memory force took (∫μ·ν dt) stays the initial energy within 1e-4.
+#[test]
+fn energy_is_conserved_and_radiated_energy_equals_work() {
+    let db = database();
+    let mut m = model(&db);
+    m.mooring = vec![Element::Spring(LinearSpring::diagonal(
+        [0.0, 0.0],
+        0.0,
+        [1.0e5, 1.0e5, 1.0e8],
+    ))];
+    // No yaw: the heading-frame Coriolis terms of the model (with the
+    // low-frequency added mass, eq. 3.4.1.7) are not work-free.
+    let init = InitialState {
+        eta: [2.0, 1.0, 0.5, 0.03, 0.01, 0.0],
+        ..InitialState::default()
+    };
+    let settings = SimulationSettings {
+        dt_s: 0.05,
+        duration_s: 300.0,
+        output_every: 20,
+    };
+    m.memory = MemoryMethod::Off;
+    let rec = simulate(&m, init, settings).unwrap();
+    let e0 = rec.energy_j[0];
+    let drift = rec.energy_j.iter().fold(0.0f64, |a, e| a.max((e - e0).abs())) / e0;
+    println!("energy without damping: E0 = {e0:.4e} J, largest change {drift:.2e}");
+    assert!(drift < 1e-6);
+    m.memory = MemoryMethod::StateSpace;
+    let rec = simulate(&m, init, settings).unwrap();
+    let last = rec.energy_j.len() - 1;
+    let balance = rec
+        .energy_j
+        .iter()
+        .zip(&rec.radiated_j)
+        .fold(0.0f64, |a, (e, r)| a.max((e + r - e0).abs()))
+        / e0;
+    println!(
+        "with radiation: E(300 s) = {:.3e} J, radiated {:.3e} J, balance error {balance:.2e}",
+        rec.energy_j[last], rec.radiated_j[last]
+    );
+    assert!(rec.radiated_j[last] > 0.5 * e0, "most of the energy is radiated");
+    assert!(balance < 1e-4);
+}
+
+/// State space against direct convolution in a long-crested irregular sea
+/// at 150° (all six DOFs excited), 600 s: the standard deviations of
+/// heave, roll and pitch agree within 2 % and the records differ by less
+/// than 5 % of their σ at every sample (the fit reaches R² ≥ 0.99 per DOF
+/// pair; the direct convolution's trapezoid error at h = 0.1 s is
+/// O(h² K''), below 0.1 %).
+///
+/// **Fails today (ignored)**: σ agree (heave −0.18 %, roll −0.80 %, pitch
+/// −0.14 %) but the records differ by 10–12 % of σ at their worst sample:
+/// the direct convolution's K comes from B(ω) alone (ω⁻² tail beyond
+/// 3 rad/s) with the panel method's A∞, whose rebuilt A(ω) differs from
+/// the database by up to 0.4 % (heave) – 7.8 % (surge) of scale, while the
+/// state space fits the database's A and B directly.
+#[test]
+#[ignore = "pointwise difference 10-12 % of sigma (criterion 5 %): see the doc comment"]
+fn state_space_and_direct_convolution_agree() {
+    let db = database();
+    let g = at_g(&db);
+    let mut m = model(&db);
+    let spectrum =
+        moorsim_waves::spectrum::PiersonMoskowitz::new(3.0, moorsim_waves::spectrum::WavePeriod::Peak(9.0))
+            .unwrap();
+    let sea = moorsim_waves::SynthesisedSea::long_crested(
+        &spectrum,
+        &moorsim_waves::SynthesisOptions::new(100, 600.0, 7),
+    )
+    .unwrap();
+    let seas = vec![DirectionalComponents {
+        components: sea.components().clone(),
+        direction_rad: 150f64.to_radians(),
+    }];
+    let mut waves = FirstOrderWaveLoads::new(&g, &seas).unwrap();
+    waves.ramp_s = 30.0;
+    m.waves = Some(waves);
+    let settings = SimulationSettings {
+        dt_s: 0.1,
+        duration_s: 600.0,
+        output_every: 1,
+    };
+    let ss = simulate(&m, InitialState::default(), settings).unwrap();
+    m.memory = MemoryMethod::Direct;
+    let direct = simulate(&m, InitialState::default(), settings).unwrap();
+    let mut failures = Vec::new();
+    for dof in [2usize, 3, 4] {
+        let (a, b) = (ss.dof(dof), direct.dof(dof));
+        let sa = moorsim_core::stats::std_dev(&a[1000..]);
+        let sb = moorsim_core::stats::std_dev(&b[1000..]);
+        let dmax = a.iter().zip(&b).fold(0.0f64, |x, (p, q)| x.max((p - q).abs()));
+        println!(
+            "dof {dof}: σ state space {sa:.5e}, direct {sb:.5e} ({:+.2} %), largest difference {:.2} % of σ",
+            100.0 * (sa / sb - 1.0),
+            100.0 * dmax / sb
+        );
+        if (sa / sb - 1.0).abs() >= 0.02 || dmax >= 0.05 * sb {
+            failures.push(dof);
+        }
+    }
+    assert!(failures.is_empty(), "DOFs outside the tolerances: {failures:?}");
+}

@@ -215,9 +215,9 @@ mod tests {
         let mut db = HydroDb::new("test", "unit test", omega.clone(), heads.clone());
         let (m, izz) = (1.0e8, 5.0e11);
         let mut mg = [[0.0; 6]; 6];
-        for i in 0..3 {
-            mg[i][i] = m;
-        }
+        mg[0][0] = m;
+        mg[1][1] = m;
+        mg[2][2] = m;
         mg[3][3] = 1e10;
         mg[4][4] = 4e11;
         mg[5][5] = izz;

@@ -189,12 +189,14 @@ fn inputs_json(lc: &LoadCase, hydro: Option<&SpmHydroInputs>) -> Value {
         None => json!({
             "masses": "vessel table",
             "added_masses": "vessel table",
-            "drift": drift_file.map(|f| format!("drift.qtf {f}")),
+            "drift": drift_file.map_or_else(|| "none".to_string(), |f| format!("drift.qtf {f}")),
         }),
         Some(h) => {
             let r = &h.report;
             let v = lc.spec.vessel.as_ref();
-            let file = v.and_then(|v| v.hydrodb.clone().or(v.wamit.clone()).or(v.capytaine.clone()));
+            let file = v
+                .and_then(|v| v.hydrodb.clone().or(v.wamit.clone()).or(v.capytaine.clone()))
+                .unwrap_or_else(|| "computed in this case".to_string());
             json!({
                 "database": r.database,
                 "database_file": file,

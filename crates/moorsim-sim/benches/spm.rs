@@ -67,3 +67,18 @@ fn stability_map_60_by_60(bencher: divan::Bencher) {
         })
     });
 }
+
+/// Issue 13: the SPM model from a `HydroDb` (Table 2.1 + 6.1, 17 × 9):
+/// masses, A(0) and the drift QTF about G, then the wind + current + hawser
+/// model with them (target ≤ 5 ms).
+#[divan::bench(sample_count = 20)]
+fn spm_model_from_hydrodb(bencher: divan::Bencher) {
+    use moorsim_sim::hydrodb_inputs::{HydroDbOptions, spm_hydro_inputs};
+    let db = moorsim_sim::wichers_tanker::table_6_1_hydrodb().expect("the bundled database");
+    bencher.bench(|| {
+        let inputs = spm_hydro_inputs(divan::black_box(&db), &HydroDbOptions::default()).expect("inputs");
+        let mut m = wind_current_model(Loading::Intermediate, 90.0, 1.03, 180.0, 30.9, 225.0).expect("model");
+        m.vessel = inputs.apply_to(&m.vessel);
+        divan::black_box((m, inputs.drift.qtf))
+    });
+}

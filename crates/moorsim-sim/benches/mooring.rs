@@ -86,3 +86,66 @@ fn turret_18_lines_equilibrium_and_stiffness(bencher: divan::Bencher) {
         system.stiffness(&off.pose).unwrap()
     });
 }
+
+/// The CALM buoy of tests/calm_buoy.rs (10 m diameter, 3 m draft, six
+/// 76 mm chain legs of 375 m in 82.5 m) on a 60 m hawser to the thesis
+/// tanker in the ch. 6 environment 1 (large-amplitude drift, 300 wave
+/// components).
+fn calm_environment_1() -> (moorsim_sim::mooring::CalmSystem, [f64; 10]) {
+    use moorsim_sim::drift_loads::DriftAmplitudeModel;
+    use moorsim_sim::mooring::CalmBuoy;
+    use moorsim_sim::wichers_tanker::{
+        Loading, OperationalEnvironment, bow_hawser, operational_set_up, tanker,
+    };
+    let set_up = operational_set_up(
+        OperationalEnvironment::One,
+        DriftAmplitudeModel::LargeAmplitude,
+        300,
+        7200.0,
+        2369,
+    )
+    .expect("the bundled set-up builds");
+    let mut t = set_up.model;
+    t.hawsers.clear();
+    let d: f64 = 0.076;
+    let seg = LineSegment {
+        length_m: 375.0,
+        weight_n_m: 0.87 * 19.9e3 * d * d * G,
+        ea_n: 85.4e9 * d * d,
+        seabed_friction: 0.0,
+        mbl_n: None,
+    };
+    let lines = (0..6)
+        .map(|k| {
+            let (s, c) = (60.0 * k as f64).to_radians().sin_cos();
+            MooringLine {
+                name: format!("leg{k}"),
+                anchor_m: [350.0 * c, 350.0 * s, -82.5],
+                fairlead_body_m: [5.0 * c, 5.0 * s, -3.0],
+                line: Catenary::single(seg),
+            }
+        })
+        .collect();
+    let sys = moorsim_sim::mooring::CalmSystem {
+        tanker: t,
+        hawser: bow_hawser(&tanker(Loading::Intermediate), 60.0).expect("hawser"),
+        buoy: CalmBuoy::cylinder(10.0, 3.0, SpreadMooring { lines }),
+    };
+    let eq = sys.equilibria(12).expect("equilibrium").remove(0);
+    let mut y0 = eq.state();
+    y0[2] += 0.13;
+    (sys, y0)
+}
+
+/// A 2-hour CALM buoy + tanker time domain (10 states, adaptive
+/// Dormand–Prince rtol 1e-7, steps ≤ 5 s, output every 2 s).
+#[divan::bench(sample_count = 5)]
+fn calm_buoy_two_hours(bencher: divan::Bencher) {
+    use moorsim_sim::spm_simulation::SimulationMethod;
+    let (sys, y0) = calm_environment_1();
+    let method = SimulationMethod::Adaptive {
+        rtol: 1e-7,
+        max_step_s: 5.0,
+    };
+    bencher.bench(|| sys.simulate(y0, 7200.0, 2.0, method).expect("runs"));
+}

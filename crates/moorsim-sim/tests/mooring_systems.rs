@@ -170,3 +170,86 @@ fn tanker_on_a_nine_line_turret() {
             .all(|t| t[0].is_finite() && t[0] > 0.0)
     );
 }
+
+/// The OC4 DeepCwind mooring (examples/spread-semi.toml; Robertson et al.
+/// 2014 Table 3-4) against MoorPy 1.3.0 on the same lines
+/// (tests/data/moorpy_oc4_spread.py): the fairlead tensions and every term
+/// of the 6×6 stiffness at the undisplaced position within 1e-4 of the
+/// largest term of its block (translation, coupling, rotation; MoorPy's
+/// stiffness is analytic, both line solvers converge to 1e-9 and better),
+/// and the body force after a 10 m surge offset within 1e-4 of its size.
+#[test]
+fn oc4_spread_mooring_agrees_with_moorpy() {
+    let seg = LineSegment {
+        length_m: 835.5,
+        weight_n_m: 1065.3,
+        ea_n: 753.6e6,
+        seabed_friction: 0.0,
+        mbl_n: None,
+    };
+    let lines = [180.0f64, 60.0, 300.0]
+        .iter()
+        .enumerate()
+        .map(|(k, deg)| {
+            let (s, c) = deg.to_radians().sin_cos();
+            MooringLine {
+                name: format!("line{}", k + 1),
+                anchor_m: [837.6 * c, 837.6 * s, -200.0],
+                fairlead_body_m: [40.868 * c, 40.868 * s, -14.0],
+                line: Catenary::single(seg),
+            }
+        })
+        .collect();
+    let sys = SpreadMooring { lines };
+    let mut kref = [[0.0f64; 6]; 6];
+    let mut t = Vec::new();
+    let mut f10 = [0.0f64; 6];
+    for row in include_str!("data/moorpy_oc4_spread.csv").lines() {
+        let v: Vec<&str> = row.split(',').collect();
+        match v[0] {
+            "k" => {
+                kref[v[1].parse::<usize>().unwrap()][v[2].parse::<usize>().unwrap()] = v[3].parse().unwrap()
+            }
+            "t" => t.push(v[2].parse::<f64>().unwrap()),
+            "f10" => f10[v[1].parse::<usize>().unwrap()] = v[2].parse().unwrap(),
+            _ => panic!("unknown row {row}"),
+        }
+    }
+    let pose = Pose::planar(0.0, 0.0, 0.0);
+    let ours = sys.tensions(&pose).unwrap();
+    for (a, b) in ours.iter().zip(&t) {
+        assert!((a - b).abs() < 1e-6 * b, "tension {a} vs MoorPy {b}");
+    }
+    let k = sys.stiffness(&pose).unwrap();
+    let block_max = |i: usize, j: usize| {
+        let (r, c) = (3 * (i / 3), 3 * (j / 3));
+        (r..r + 3)
+            .flat_map(|a| (c..c + 3).map(move |b| (a, b)))
+            .fold(0.0f64, |m, (a, b)| m.max(kref[a][b].abs()))
+    };
+    for i in 0..6 {
+        for j in 0..6 {
+            let tol = 1e-4 * block_max(i, j);
+            assert!(
+                (k[i][j] - kref[i][j]).abs() < tol,
+                "K[{i}][{j}] = {} vs MoorPy {}",
+                k[i][j],
+                kref[i][j]
+            );
+        }
+    }
+    let w = sys.load(&Pose::planar(10.0, 0.0, 0.0)).unwrap().wrench;
+    let scale = f10.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for i in 0..6 {
+        assert!(
+            (w[i] - f10[i]).abs() < 1e-4 * scale,
+            "F[{i}] at 10 m = {} vs MoorPy {}",
+            w[i],
+            f10[i]
+        );
+    }
+    println!(
+        "OC4: k11 {:.1} N/m (MoorPy {:.1}), k33 {:.1}, k55 {:.4e}, k66 {:.4e}; T {:.1} N; Fx(10 m) {:.1} N (MoorPy {:.1})",
+        k[0][0], kref[0][0], k[2][2], k[4][4], k[5][5], ours[0], w[0], f10[0]
+    );
+}

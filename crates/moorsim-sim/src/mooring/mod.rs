@@ -42,10 +42,12 @@
 //! (the multi-segment elastic catenary of [`catenary`]), and the systems
 //! [`turret::Turret`] (lines on a freely weathervaning turret) and
 //! [`spread`] (N lines on the hull: equilibrium offsets, the system
-//! stiffness and its eigen-directions, offset curves).
+//! stiffness and its eigen-directions, offset curves), and the two-body
+//! [`calm_buoy`] (a tanker on a hawser to a CALM buoy on catenary legs).
 
 #![allow(clippy::needless_range_loop)] // index loops mirror the matrix algebra.
 
+pub mod calm_buoy;
 pub mod catenary;
 pub mod hawser;
 pub mod line;
@@ -54,6 +56,7 @@ pub mod pose;
 pub mod spread;
 pub mod turret;
 
+pub use calm_buoy::{CalmBuoy, CalmSystem};
 pub use hawser::{Hawser, HawserCurve, HawserState};
 pub use line::{LineSegment, LineState, MooringLine};
 pub use linear_spring::LinearSpring;

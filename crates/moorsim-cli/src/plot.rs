@@ -298,3 +298,30 @@ impl HeatMap<'_> {
         Ok(())
     }
 }
+
+/// A histogram of `values` in `bins` equal bins between their extremes:
+/// (bin centres, counts), to plot as a step curve.
+pub fn histogram(values: &[f64], bins: usize) -> (Vec<f64>, Vec<f64>) {
+    let bins = bins.max(1);
+    let (lo, hi) = values
+        .iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        return (Vec::new(), Vec::new());
+    }
+    let hi = if hi > lo { hi } else { lo + 1.0 };
+    let mut counts = vec![0.0; bins];
+    for v in values.iter().filter(|v| v.is_finite()) {
+        let b = (((v - lo) / (hi - lo)) * bins as f64)
+            .floor()
+            .clamp(0.0, (bins - 1) as f64) as usize;
+        counts[b] += 1.0;
+    }
+    let centres = (0..bins)
+        .map(|b| lo + (b as f64 + 0.5) * (hi - lo) / bins as f64)
+        .collect();
+    (centres, counts)
+}

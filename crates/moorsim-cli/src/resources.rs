@@ -308,6 +308,19 @@ fn estimate(case: &Case, lc: &LoadCase, kind: AnalysisKind) -> Result<Estimate> 
         AnalysisKind::Bem => bem(case, lc)?,
         AnalysisKind::Strip => strip(case, lc)?,
         AnalysisKind::Morison => morison(case, lc)?,
+        AnalysisKind::Mooring => {
+            let s = a.mooring.as_ref().expect("requested");
+            match s.duration_s {
+                Some(d) if d > 0.0 => time_record(
+                    "analysis.mooring.duration_s",
+                    d,
+                    "analysis.mooring.output_step_s",
+                    s.output_step_s.unwrap_or(2.0),
+                    5.0,
+                )?,
+                _ => small,
+            }
+        }
     })
 }
 

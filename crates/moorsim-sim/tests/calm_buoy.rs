@@ -80,6 +80,10 @@ fn legs_agree_with_moorpy() {
         );
         let k = moorsim_sim::mooring::MooringElement::stiffness(&b.legs, &Pose::planar(x, y, 0.0)).unwrap();
         let kmax = r[4].abs().max(r[7].abs());
+        println!(
+            "legs at ({x}, {y}): F ours {:.6e} {:.6e} MoorPy {:.6e} {:.6e}; kxx ours {:.6e} MoorPy {:.6e}; kyy ours {:.6e} MoorPy {:.6e}",
+            f[0], f[1], r[2], r[3], k[0][0], r[4], k[1][1], r[7]
+        );
         for (ours, theirs) in [(k[0][0], r[4]), (k[0][1], r[5]), (k[1][0], r[6]), (k[1][1], r[7])] {
             assert!(
                 (ours - theirs).abs() < 1e-3 * kmax,

@@ -4,6 +4,7 @@
 mod bem;
 mod build;
 mod decay;
+mod mooring;
 mod morison;
 mod spm;
 mod strip;
@@ -31,6 +32,7 @@ pub enum AnalysisKind {
     Bem,
     Strip,
     Morison,
+    Mooring,
 }
 
 impl AnalysisKind {
@@ -47,6 +49,7 @@ impl AnalysisKind {
             AnalysisKind::Bem => "bem",
             AnalysisKind::Strip => "strip",
             AnalysisKind::Morison => "morison",
+            AnalysisKind::Mooring => "mooring",
         }
     }
 }
@@ -66,6 +69,7 @@ pub fn requested(tables: &AnalysisTables) -> Vec<AnalysisKind> {
         (Stability, tables.stability.is_some()),
         (Simulate, tables.simulate.is_some()),
         (StabilityMap, tables.stability_map.is_some()),
+        (Mooring, tables.mooring.is_some()),
     ];
     present.into_iter().filter(|(_, p)| *p).map(|(k, _)| k).collect()
 }
@@ -84,5 +88,6 @@ pub fn run(kind: AnalysisKind, case: &Case, load_case: &LoadCase, dir: &Path) ->
         AnalysisKind::Bem => bem::run(case, load_case, dir),
         AnalysisKind::Strip => strip::run(case, load_case, dir),
         AnalysisKind::Morison => morison::run(case, load_case, dir),
+        AnalysisKind::Mooring => mooring::run(case, load_case, dir),
     }
 }

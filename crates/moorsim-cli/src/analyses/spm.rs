@@ -154,7 +154,7 @@ fn hawsers(case: &Case, lc: &LoadCase, vessel: &SpmVessel) -> Result<Vec<Hawser>
         .is_some_and(|s| !s.is_empty());
     let list = match mooring.and_then(|m| m.hawser.as_ref()) {
         Some(l) if !l.is_empty() => l,
-        _ if has_springs => return Ok(Vec::new()),
+        _ if has_springs || super::mooring::has_ship_lines(lc) => return Ok(Vec::new()),
         _ => bail!(case.key_error(
             lc,
             "mooring",
@@ -496,10 +496,15 @@ fn build_model(case: &Case, lc: &LoadCase, waves: &Waves) -> Result<SpmModel> {
         },
         hawsers: hawsers(case, lc, &vessel)?,
         springs: springs(case, lc)?,
-        elements: Vec::new(),
+        elements: super::mooring::elements(case, lc)?,
     };
     at(case, lc, "mooring", model.validate())?;
     Ok(model)
+}
+
+/// The tanker of a CALM buoy case (issue 15): the model with the mean drift of any waves.
+pub(super) fn tanker_model(case: &Case, lc: &LoadCase) -> Result<SpmModel> {
+    build_model(case, lc, &waves_for(lc, None, ""))
 }
 
 /// The seeded sea of `[environment.waves]` (repeat period = the simulated

@@ -237,6 +237,10 @@ pub struct MooringSpec {
     pub hawser: Option<Vec<HawserSpec>>,
     /// Linear springs on G (3-DOF model; the ch. 2 / 4 soft moorings).
     pub spring: Option<Vec<LinearSpringSpec>>,
+    /// Catenary lines (issue 15; schema_mooring.rs).
+    pub line: Option<Vec<super::schema_mooring::LineSpec>>,
+    pub turret: Option<super::schema_mooring::TurretSpec>,
+    pub calm_buoy: Option<super::schema_mooring::CalmBuoySpec>,
 }
 
 /// `[damping]`: still-water viscous damping of the slow motions.
@@ -304,6 +308,7 @@ pub struct AnalysisTables {
     pub bem: Option<BemSpec>,
     pub strip: Option<StripSpec>,
     pub morison: Option<MorisonSpec>,
+    pub mooring: Option<super::schema_mooring::MooringAnalysisSpec>,
 }
 
 /// `[analysis.surge_spectral]`: low-frequency surge in the frequency domain.

@@ -53,11 +53,12 @@ def multi(name, depth, fair_x, fair_z, segs, joint_weights):
     for i, (l, w, ea) in enumerate(segs[:-1]):
         x += l / total * fair_x
         jw = joint_weights[i]
-        ms.addPoint(0, [x, 0.0, -depth + 0.5 * (depth + fair_z) * x / fair_x], m=max(jw, 0.0) / G, v=max(-jw, 0.0) / (1025.0 * G))
+        ms.addPoint(0, [x, 0.0, -depth + 0.5 * (depth + fair_z) * x / fair_x], m=max(jw, 0.0) / 9.81, v=max(-jw, 0.0) / (1025.0 * 9.81))
     ms.addPoint(1, [fair_x, 0.0, fair_z])
     for i, (l, w, ea) in enumerate(segs):
         # MoorPy derives w from m and d: choose d tiny so w = m g (no buoyancy).
-        lt = dict(name=f"t{i}", d_vol=0.0, m=w / G, w=w, EA=ea, MBL=1e12, cost=0.0, material="chain",
+        # MoorPy recomputes w = m * 9.81 (its own g) from the mass: m = w / 9.81.
+        lt = dict(name=f"t{i}", d_vol=0.0, m=w / 9.81, w=w, EA=ea, MBL=1e12, cost=0.0, material="chain",
                   Cd=0.0, Ca=0.0, CdAx=0.0, CaAx=0.0, input_d=0.0, input_type={})
         ms.lineTypes[f"t{i}"] = lt
         ms.addLine(l, lt, pointA=i + 1, pointB=i + 2)

@@ -4,6 +4,7 @@
 mod bem;
 mod build;
 mod decay;
+mod mooring;
 mod morison;
 mod spm;
 mod strip;
@@ -33,6 +34,7 @@ pub enum AnalysisKind {
     Bem,
     Strip,
     Morison,
+    Mooring,
 }
 
 impl AnalysisKind {
@@ -49,6 +51,7 @@ impl AnalysisKind {
             AnalysisKind::Bem => "bem",
             AnalysisKind::Strip => "strip",
             AnalysisKind::Morison => "morison",
+            AnalysisKind::Mooring => "mooring",
         }
     }
 }
@@ -68,6 +71,7 @@ pub fn requested(tables: &AnalysisTables) -> Vec<AnalysisKind> {
         (Stability, tables.stability.is_some()),
         (Simulate, tables.simulate.is_some()),
         (StabilityMap, tables.stability_map.is_some()),
+        (Mooring, tables.mooring.is_some()),
     ];
     present.into_iter().filter(|(_, p)| *p).map(|(k, _)| k).collect()
 }
@@ -145,5 +149,6 @@ pub fn run(
         }
         AnalysisKind::Strip => strip::run(case, load_case, dir),
         AnalysisKind::Morison => morison::run(case, load_case, dir),
+        AnalysisKind::Mooring => mooring::run(case, load_case, dir),
     }
 }

@@ -334,7 +334,7 @@ fn hawsers(case: &Case, lc: &LoadCase, p: &VesselParticulars) -> Result<Vec<BowH
         .is_some_and(|s| !s.is_empty());
     let list = match mooring.and_then(|m| m.hawser.as_ref()) {
         Some(l) if !l.is_empty() => l,
-        _ if has_springs => return Ok(Vec::new()),
+        _ if has_springs || super::mooring::has_ship_lines(lc) => return Ok(Vec::new()),
         _ => bail!(case.key_error(
             lc,
             "mooring",
@@ -395,6 +395,7 @@ fn mooring_elements(
 ) -> Result<()> {
     b.hawsers = hawsers(case, lc, p)?;
     b.springs = springs(case, lc)?;
+    b.elements = super::mooring::elements(case, lc)?;
     Ok(())
 }
 
@@ -759,6 +760,12 @@ pub(crate) fn build_model(
     };
     mooring_elements(case, lc, &p, &mut b)?;
     at(case, lc, "mooring", b.build())
+}
+
+/// The tanker of a CALM buoy case (issue 15): the model with the mean drift of any waves.
+pub(super) fn tanker_model(case: &Case, lc: &LoadCase) -> Result<SpmModel> {
+    let db = vessel_hydrodb(case, lc)?;
+    build_model(case, lc, &waves_for(lc, None, ""), db.as_ref())
 }
 
 /// The seeded sea of `[environment.waves]` (repeat period = the simulated

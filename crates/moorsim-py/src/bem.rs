@@ -1,0 +1,136 @@
+//! `moorsim.bem.solve`: the 3-D panel method (moorsim-bem) on a mesh, into
+//! a HydroDb. The argument mapping is the one of the CLI's `[analysis.bem]`
+//! (`crates/moorsim-cli/src/analyses/bem.rs`): hydrostatics from the mesh,
+//! the mass matrix from the mass properties, the library's solver settings.
+
+use numpy::{PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+
+use crate::convert::{matrix6, vec1};
+use crate::error::{IntoPy, invalid};
+use crate::hydrodb::PyHydroDb;
+use crate::mesh::{PyMassProperties, PyMesh};
+use moorsim_bem::analysis::{AnalysisSpec, run};
+use moorsim_bem::solver::Formulation;
+use moorsim_bem::{BemBody, SolverSettings};
+use moorsim_core::{Water, WaterDepth};
+use moorsim_mesh::Hydrostatics;
+
+fn water(depth_m: Option<f64>, rho_kg_m3: f64, g_m_s2: f64) -> PyResult<Water> {
+    let depth = match depth_m {
+        None => WaterDepth::Infinite,
+        Some(h) if h.is_infinite() && h > 0.0 => WaterDepth::Infinite,
+        Some(h) => WaterDepth::finite(h).py_err()?,
+    };
+    Ok(Water {
+        depth,
+        rho_kg_m3,
+        g_m_s2,
+    })
+}
+
+fn drift_flags(drift: &[String]) -> PyResult<(bool, bool)> {
+    let (mut far, mut near) = (false, false);
+    for m in drift {
+        match m.as_str() {
+            "far_field" => far = true,
+            "near_field" => near = true,
+            other => {
+                return Err(invalid(
+                    "drift",
+                    format!("unknown drift method `{other}`; use \"far_field\" and/or \"near_field\""),
+                ));
+            }
+        }
+    }
+    Ok((far, near))
+}
+
+fn formulation_of(name: &str, near: bool) -> PyResult<Formulation> {
+    match name {
+        "source" => Ok(Formulation::Source),
+        "potential" if near => Err(invalid(
+            "formulation",
+            "\"potential\" gives no body velocities, which near-field drift needs; use \"source\"",
+        )),
+        "potential" => Ok(Formulation::Potential),
+        other => Err(invalid(
+            "formulation",
+            format!("unknown formulation `{other}`; use \"source\" or \"potential\""),
+        )),
+    }
+}
+
+/// Radiation and diffraction of `mesh` at the frequencies `omega_rad_s`
+/// (rad/s, increasing) and wave headings `headings_deg` (direction of
+/// travel, 180° = head seas), reference point the mesh origin. `depth_m`
+/// None (or inf) is deep water. `mass` (the body's mass properties) gives
+/// the mass matrix and the gravity terms of the hydrostatic stiffness, for
+/// the RAOs and the mean drift (`drift=["far_field", "near_field"]`).
+/// `limits` also solves ω → 0 and ω → ∞. The GIL is released while solving.
+#[pyfunction]
+#[pyo3(signature = (mesh, omega_rad_s, headings_deg, *, mass, depth_m=None, rho_kg_m3=1025.0, g_m_s2=9.81, external_damping=None, external_stiffness=None, drift=Vec::new(), limits=false, formulation="source", name="bem"))]
+#[allow(clippy::too_many_arguments)]
+pub fn solve(
+    py: Python<'_>,
+    mesh: PyRef<'_, PyMesh>,
+    omega_rad_s: PyReadonlyArray1<'_, f64>,
+    headings_deg: PyReadonlyArray1<'_, f64>,
+    mass: PyRef<'_, PyMassProperties>,
+    depth_m: Option<f64>,
+    rho_kg_m3: f64,
+    g_m_s2: f64,
+    external_damping: Option<PyReadonlyArray2<'_, f64>>,
+    external_stiffness: Option<PyReadonlyArray2<'_, f64>>,
+    drift: Vec<String>,
+    limits: bool,
+    formulation: &str,
+    name: &str,
+) -> PyResult<PyHydroDb> {
+    let water = water(depth_m, rho_kg_m3, g_m_s2)?;
+    let (far, near) = drift_flags(&drift)?;
+    let zero = [[0.0; 6]; 6];
+    let settings = SolverSettings {
+        velocities: near,
+        formulation: formulation_of(formulation, near)?,
+        ..SolverSettings::default()
+    };
+    let omega = vec1(&omega_rad_s);
+    let headings = vec1(&headings_deg);
+    if headings.is_empty() || headings.iter().any(|h| !h.is_finite()) {
+        return Err(invalid("headings_deg", "needs at least one finite heading"));
+    }
+    let external_damping = external_damping
+        .map(|a| matrix6("external_damping", &a))
+        .transpose()?
+        .unwrap_or(zero);
+    let external_stiffness = external_stiffness
+        .map(|a| matrix6("external_stiffness", &a))
+        .transpose()?
+        .unwrap_or(zero);
+    let mesh = mesh.inner.clone();
+    let mesh = &mesh;
+    let mass = mass.inner;
+    let db = py
+        .detach(|| -> moorsim_core::Result<_> {
+            let hydro = Hydrostatics::compute(mesh, water.rho_kg_m3, water.g_m_s2, [0.0; 3], Some(&mass))?;
+            let body = BemBody::new(mesh, None)?;
+            let spec = AnalysisSpec {
+                water,
+                omega_rad_s: omega,
+                headings_deg: headings,
+                mass_matrix: mass.mass_matrix([0.0; 3]),
+                hydrostatic_stiffness: hydro.stiffness,
+                external_damping,
+                external_stiffness,
+                cog_m: mass.cog_m,
+                far_field_drift: far,
+                near_field_drift: near,
+                limits,
+                settings,
+            };
+            Ok(run(&body, &spec, name, |_, _| ())?.db)
+        })
+        .py_err()?;
+    Ok(PyHydroDb { inner: db })
+}

@@ -1,0 +1,33 @@
+"""moorsim: moored floating structures in waves, wind and current.
+
+Python bindings of the moorsim Rust library (``crates/moorsim-py``): thin
+wrappers, no physics. Conventions are the library's (docs/architecture.md):
+SI units, body axes x forward / y port / z up, wave directions the direction
+of travel (180° = head seas), complex amplitudes Re{X e^{iωt}} (WAMIT's;
+Capytaine uses e^{-iωt}).
+
+* :mod:`moorsim.mesh` -- panel meshes: files, generators, hydrostatics;
+* :mod:`moorsim.bem` -- the 3-D panel method, results as ``xarray.Dataset``;
+* :class:`moorsim.HydroDb` -- the hydrodynamic database and its conversions;
+* :mod:`moorsim.waves` -- wave spectra and seeded sea synthesis.
+
+Every library error is raised as :class:`moorsim.Error` (a ``ValueError``)
+with the library's message, which names the quantity, file and line.
+"""
+
+from ._moorsim import Error, MassProperties, Mesh, __version__
+from .hydrodb import HydroDb
+from . import bem, mesh, waves
+from .mesh import read_mesh
+
+__all__ = [
+    "Error",
+    "HydroDb",
+    "MassProperties",
+    "Mesh",
+    "__version__",
+    "bem",
+    "mesh",
+    "read_mesh",
+    "waves",
+]

@@ -123,7 +123,7 @@ def test_against_capytaine_if_installed():
     test_matrix = xr.Dataset(coords={"omega": [w], "wave_direction": [math.pi],
                                      "radiating_dof": list(body.dofs), "water_depth": [np.inf],
                                      "rho": [RHO], "g": [G]})
-    theirs = cpt.BEMSolver().fill_dataset(test_matrix, body, progress_bar=False).squeeze()
+    theirs = cpt.BEMSolver().fill_dataset(test_matrix, body, hydrostatics=False, progress_bar=False).squeeze()
     for name in ("added_mass", "radiation_damping"):
         a = ours[name].isel(omega=0)
         b = theirs[name].transpose("radiating_dof", "influenced_dof")

@@ -204,12 +204,9 @@ fn first_non_finite(value: &Value, path: &str) -> Option<String> {
                 .filter(|(k, v)| {
                     // `hawser_*` results are null when the mooring has no
                     // hawser, `*_period_s` when the record has no oscillation.
-                    // `vessel_inputs.drift` is null when the case has no
-                    // drift (no waves: neither a QTF table nor a database).
                     let absent = ABSENT_MAY_BE_NULL.contains(&k.as_str())
                         || k.starts_with("hawser_")
-                        || k.ends_with("_period_s")
-                        || (k.as_str() == "drift" && path.ends_with(".vessel_inputs"));
+                        || k.ends_with("_period_s");
                     !(v.is_null() && absent)
                 })
                 .find_map(|(k, v)| {
@@ -285,9 +282,10 @@ mod tests {
             Some("a.drift_far_field[0][0][0]")
         );
         let no_drift = json!({"vessel_inputs": {"drift": null, "masses": "vessel table"}});
-        assert_eq!(first_non_finite(&no_drift, "a"), None);
-        let other_drift = json!({"drift": null});
-        assert_eq!(first_non_finite(&other_drift, "a").as_deref(), Some("a.drift"));
+        assert_eq!(
+            first_non_finite(&no_drift, "a").as_deref(),
+            Some("a.vessel_inputs.drift")
+        );
         let inside = json!({"time_domain": {"sigma_m": null}});
         assert_eq!(
             first_non_finite(&inside, "a").as_deref(),

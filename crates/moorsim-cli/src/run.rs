@@ -159,7 +159,7 @@ pub fn run_case(case: &Case, out_path: &Path, protect: &[&Path]) -> Result<Value
 fn first_non_finite(value: &Value, path: &str) -> Option<String> {
     /// Keys whose value is `null` when that part was not asked for or does
     /// not exist (when present, their numbers are checked).
-    const ABSENT_MAY_BE_NULL: [&str; 14] = [
+    const ABSENT_MAY_BE_NULL: [&str; 15] = [
         "added_mass_infinite_frequency",
         "hawser_angle_deg",
         "loading_condition",
@@ -174,6 +174,9 @@ fn first_non_finite(value: &Value, path: &str) -> Option<String> {
         "drift_near_field",
         "drift_control_surface",
         "added_mass_zero_frequency",
+        // the oscillation period of an equilibrium's least stable mode: null
+        // when that mode is not oscillatory (a divergent instability)
+        "period_s",
     ];
     /// Keys under which single entries may be `null`: the ratio of two zero
     /// motions, an A(0) entry that grows like ln(1/ω).
@@ -281,6 +284,8 @@ mod tests {
             first_non_finite(&drift, "a").as_deref(),
             Some("a.drift_far_field[0][0][0]")
         );
+        let divergent = json!({"stability": {"classification": "divergent", "period_s": null}});
+        assert_eq!(first_non_finite(&divergent, "a"), None);
         let no_drift = json!({"vessel_inputs": {"drift": null, "masses": "vessel table"}});
         assert_eq!(
             first_non_finite(&no_drift, "a").as_deref(),

@@ -6,6 +6,7 @@
 //! across, down; default 50,10,5 = 1100 panels), SPACING=cosine (default
 //! uniform), LID_M (lid panel size, default the mean hull panel size), LID_Z
 //! (lid depth, default −10⁻³ × the body size, as the CLI), OMEGA=w1,w2,... (rad/s; default 0.5,1.0,1.5,2.0), NOLID=1,
+//! EDGE=strips,ratio[,min_dihedral_deg] (refine the hull at its sharp edges, `edge_refinement`),
 //! NEAR=profile (the near field's smooth velocity carried with the wave profile; default constant),
 //! FORMULATION=potential (far field only), KOCHIN=gauss (Kochin functions by the 2×2 Gauss rule; default the centroid rule) or KOCHIN=green (from Green's identity, φ and V_n on the hull), GDF=path (write the full hull to path and the lid to path.lid.gdf for
 //! tests/data/capytaine_box_drift.py). Prints, per ω and heading, the far field
@@ -107,6 +108,19 @@ fn main() {
     let lid = quarter.waterplane_lid_at(size, lid_z).expect("lid");
     let lid = std::env::var("NOLID").is_err().then_some(lid);
     let body = BemBody::new(&quarter, lid.as_ref()).expect("body");
+    // EDGE=strips,ratio[,min_dihedral_deg]: refine the hull at its sharp edges
+    let body = match std::env::var("EDGE") {
+        Ok(e) => {
+            let v = list("EDGE", &e);
+            let r = moorsim_bem::edge_refinement::EdgeRefinement {
+                strips: v[0] as usize,
+                ratio: v[1],
+                min_dihedral_deg: v.get(2).copied().unwrap_or(30.0),
+            };
+            moorsim_bem::edge_refinement::refine_sharp_edges(&body, &r).expect("refine")
+        }
+        Err(_) => body,
+    };
     let (mm, c, ext) = matrices(fixed);
     let headings = vec![180.0, 135.0, 90.0];
     let potential = std::env::var("FORMULATION").as_deref() == Ok("potential");
@@ -139,8 +153,9 @@ fn main() {
         },
     };
     println!(
-        "box {L} x {B} x {T} m, {nx} x {ny} x {nz} {spacing:?}: {} hull panels (full), lid {}, {}",
+        "box {L} x {B} x {T} m, {nx} x {ny} x {nz} {spacing:?}: {} hull panels (full), {} solved, lid {}, {}",
         full.n_panels_full(),
+        body.n_body * body.images.len(),
         body.n_lid * body.images.len(),
         if fixed { "fixed" } else { "free" }
     );

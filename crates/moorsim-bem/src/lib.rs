@@ -34,6 +34,7 @@ pub mod body;
 pub mod control_surface;
 pub mod cost;
 pub mod drift;
+pub mod edge_refinement;
 pub mod forward_speed;
 pub mod green;
 pub mod iterative;

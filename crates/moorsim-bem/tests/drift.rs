@@ -312,3 +312,45 @@ fn free_ellipsoid_yaw_drift_near_resonance() {
     } = free_ellipsoid_drift(&body, 3.3);
     common::assert_near_matches_far("free ellipsoid ω 3.3 heading 135 M_z", ff[1][5], nf[1][5], 0.05);
 }
+
+/// The sharp-edge refinement (module `edge_refinement`) gives a valid mesh:
+/// on a quarter box barge 100 × 20 × 10 m of 10 × 4 × 2 panels (24 stored)
+/// the panels next to the bilge, bow-bottom and bow-side edges are split into
+/// 3 graded strips (9 pieces at a corner): 28 + 28 + 16 = 72 stored panels,
+/// the waterline and the symmetry planes not being sharp. Area and volume
+/// are those of the box (exact, L B T and 2(L + B)T + L B) to round-off, every
+/// normal is one of the box's face normals, and Σ n dA over the full hull is
+/// (0, 0, −L B), the hull being closed by its waterplane.
+#[test]
+fn edge_refinement_conserves_area_volume_and_normals() {
+    use moorsim_bem::edge_refinement::{EdgeRefinement, refine_mesh};
+    let (l, b, t) = (100.0, 20.0, 10.0);
+    let half = moorsim_mesh::generators::box_barge(l, b, t, 10, 4, 2, true).expect("box");
+    let quarter = common::quarter(&half);
+    let r = refine_mesh(&quarter, &EdgeRefinement::default()).expect("refine");
+    assert_eq!(quarter.n_panels(), 24);
+    assert_eq!(r.n_panels(), 72);
+    let area = 2.0 * (l + b) * t + l * b;
+    let full = r.full();
+    assert!((full.area_m2() - area).abs() < 1e-12 * area, "{}", full.area_m2());
+    let vol = moorsim_mesh::hydrostatics::signed_volume_m3(&r);
+    assert!((vol - l * b * t).abs() < 1e-12 * l * b * t, "{vol}");
+    let mut sum = [0.0; 3];
+    for g in full.panel_geometry() {
+        let axis = g.normal.iter().filter(|c| (c.abs() - 1.0).abs() < 1e-14).count();
+        assert_eq!(axis, 1, "normal {:?}", g.normal);
+        for c in 0..3 {
+            sum[c] += g.normal[c] * g.area_m2;
+        }
+    }
+    // the hull is closed by its waterplane (area L B, normal +z): Σ n dA = (0, 0, −L B)
+    assert!(sum[0].abs() < 1e-10 * area && sum[1].abs() < 1e-10 * area);
+    assert!((sum[2] + l * b).abs() < 1e-10 * area, "{sum:?}");
+    // the smallest piece: the bow-end corner panel (5 × 5 m) split 1 : 2 : 4 both ways
+    let smallest = full
+        .panel_geometry()
+        .iter()
+        .map(|g| g.area_m2)
+        .fold(f64::INFINITY, f64::min);
+    assert!((smallest - (5.0 / 7.0) * (5.0 / 7.0)).abs() < 1e-9, "{smallest}");
+}

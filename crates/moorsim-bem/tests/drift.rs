@@ -339,8 +339,8 @@ fn edge_refinement_conserves_area_volume_and_normals() {
     for g in full.panel_geometry() {
         let axis = g.normal.iter().filter(|c| (c.abs() - 1.0).abs() < 1e-14).count();
         assert_eq!(axis, 1, "normal {:?}", g.normal);
-        for c in 0..3 {
-            sum[c] += g.normal[c] * g.area_m2;
+        for (s, n) in sum.iter_mut().zip(g.normal) {
+            *s += n * g.area_m2;
         }
     }
     // the hull is closed by its waterplane (area L B, normal +z): Σ n dA = (0, 0, −L B)

@@ -7,8 +7,8 @@
 use moorsim_hydro::{HydroDb, Matrix6, move_reference_point};
 use moorsim_sim::cummins::model::centre_of_gravity;
 use moorsim_sim::cummins::{
-    CumminsModel, CumminsOptions, DirectionalComponents, FirstOrderWaveLoads, InitialState, MemoryMethod,
-    SimulationSettings, simulate,
+    CumminsModel, CumminsOptions, DirectionalComponents, FirstOrderWaveLoads, FitOptions, FitSource,
+    InitialState, MemoryMethod, SimulationSettings, simulate,
 };
 use moorsim_sim::decay::{DecayOffset, DecaySettings, analyse_decay};
 use moorsim_sim::mooring::{Element, LinearSpring};
@@ -31,7 +31,11 @@ fn at_g(db: &HydroDb) -> HydroDb {
 }
 
 fn model(db: &HydroDb) -> CumminsModel {
-    let m = CumminsModel::from_db(db, CumminsOptions::default()).expect("model");
+    model_with(db, CumminsOptions::default())
+}
+
+fn model_with(db: &HydroDb, options: CumminsOptions) -> CumminsModel {
+    let m = CumminsModel::from_db(db, options).expect("model");
     for w in m.reconstruction.warnings() {
         println!("warning: {w}");
     }
@@ -45,8 +49,24 @@ fn model(db: &HydroDb) -> CumminsModel {
             .map(|i| format!("{:.2}%", 100.0 * r.damping_error[i][i]))
             .collect::<Vec<_>>()
     );
+    println!(
+        "state space: {} states, fastest pole {:.3} rad/s",
+        m.state_space.n_states, m.state_space.fastest_pole_rad_s
+    );
     for p in &m.state_space.pairs {
-        println!("fit {:?}: order {} R² {:.5}", p.dofs, p.order, p.r_squared);
+        println!(
+            "fit {:?}: order {} R² {:.6} B error {:.3} % A error {:.3} % passivity {:?} accepted {} K̂(0) {:.3e} K̂(t=0) {:.4e} K(0) {:.4e}",
+            p.dofs,
+            p.order,
+            p.r_squared,
+            100.0 * p.damping_error,
+            100.0 * p.added_mass_error,
+            p.passivity_margin,
+            p.accepted,
+            p.response(0.0).re,
+            p.kernel(0.0),
+            m.retardation.kernel(0.0)[p.dofs.0][p.dofs.1]
+        );
     }
     m
 }
@@ -385,23 +405,31 @@ fn energy_is_conserved_and_radiated_energy_equals_work() {
 /// pair; the direct convolution's trapezoid error at h = 0.1 s is
 /// O(h² K''), below 0.1 %).
 ///
-/// **Fails today (ignored)**: σ agree (heave −0.19 %, roll −0.82 %, pitch
-/// −0.14 %) but the records differ by 10.6 / 11.9 / 12.0 % of σ at their
-/// worst sample. Cause (measured, docs/theory/time-domain.md "Checks"): the
-/// two methods do not represent the same K(t) — the fit constrains K̂(iω)
-/// only on 0.05–3 rad/s (its K(0) = Σr is free: K₃₃(0) 1.84e6 against the
-/// direct 1.97e6, 7–21 % of K(0) on the diagonal pairs), it does not impose
-/// K̂(0) = ∫K = B(0) = 0, and the database's A and B are Kramers–Kronig
-/// consistent only to 0.2–7.8 % of scale, so the fit of A and B and the
-/// transform of B alone differ at wave frequencies; the lightly damped roll
-/// (ζ 0.014) turns that into phase. Fix still to do: a constrained fit of one
-/// consistent K for both methods.
+/// The state space is fitted to the transfer function of the direct
+/// convolution's own K(t) (`FitSource::Retardation`, with K̂(0) = 0 and
+/// Σ r = K(0) imposed), so the two methods represent one K and the test
+/// measures the fit.
+///
+/// **Fails today (ignored)**, closer than before: σ heave +0.19 %, roll
+/// +0.75 %, pitch −0.04 %; worst sample 2.34 / 5.70 / 2.44 % of σ (was
+/// 10.6 / 11.9 / 12.0 % with the unconstrained fit of the database's A, B).
+/// Roll (ζ 0.014) misses 5 %: its pairs' fits stop at 0.15–0.8 % errors
+/// (the 0.2 % order criterion not met within 40 poles for most pairs; the
+/// heave pair is non-passive by 5 % of its peak), and the light damping
+/// turns that into phase over the record.
 #[test]
-#[ignore = "pointwise difference 10-12 % of sigma (criterion 5 %): see the doc comment"]
+#[ignore = "roll: worst sample 5.7 % of sigma (criterion 5 %); heave 2.3 %, pitch 2.4 % pass: see the doc comment"]
 fn state_space_and_direct_convolution_agree() {
     let db = database();
     let g = at_g(&db);
-    let mut m = model(&db);
+    let options = CumminsOptions {
+        fit: FitOptions {
+            source: FitSource::Retardation,
+            ..FitOptions::default()
+        },
+        ..CumminsOptions::default()
+    };
+    let mut m = model_with(&db, options);
     let spectrum =
         moorsim_waves::spectrum::PiersonMoskowitz::new(3.0, moorsim_waves::spectrum::WavePeriod::Peak(9.0))
             .unwrap();

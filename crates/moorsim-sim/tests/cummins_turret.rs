@@ -11,11 +11,11 @@ use moorsim_core::stats::{mean, std_dev};
 use moorsim_hydro::{DriftQtfOptions, HydroDb, QtfComposition, drift_qtf, move_reference_point};
 use moorsim_sim::cummins::{
     CumminsModel, CumminsOptions, DirectionalComponents, FirstOrderWaveLoads, InitialState, LineTableOptions,
-    MooringUpdate, SimulationSettings, TimeDomainRecord, simulate,
+    MemoryMethod, MooringUpdate, SimulationSettings, TimeDomainRecord, simulate,
 };
 use moorsim_sim::drift_loads::{DriftAmplitudeModel, DriftFan, DriftLoads, IrregularDrift};
 use moorsim_sim::mooring::catenary::{Catenary, LineSegment};
-use moorsim_sim::mooring::{Element, MooringLine, Turret};
+use moorsim_sim::mooring::{Element, MooringLine, Turret, TurretFriction};
 use moorsim_waves::spectrum::{PiersonMoskowitz, WavePeriod};
 use moorsim_waves::{SynthesisOptions, SynthesisedSea};
 
@@ -288,4 +288,58 @@ fn wave_frequency_motion_decomposes_and_its_share_of_the_tension_peaks() {
     // The first-order loads have no mean: the mean tension moves by the
     // second-order effect of the WF motion on the lines only.
     assert!((mean(a) / mean(b) - 1.0).abs() < 0.02);
+}
+
+/// Turret bearing friction in 6 DOF (the moment −μ R_b |F| tanh(ω_rel/ω₀) n
+/// with the relative yaw rate ω_rel = ω · n, n the turret axis): the
+/// turret-moored barge released 5 m off in surge with a yaw rate of
+/// 0.02 rad/s, no waves, no memory, no damping; μ = 0.1, R_b = 5 m,
+/// ω₀ = 0.002 rad/s. The energy E (kinetic with M + A∞, hydrostatic,
+/// lines) plus the friction work W_f = −∫ M_f · ω dt stays E(0) within
+/// 1e-5 of E(0) over 300 s (RK4 at 0.05 s; the same run without friction
+/// conserves E to the printed level), and the friction takes > 1 % of E(0).
+/// The low-frequency sway added mass is set to the surge one for this test:
+/// the model's heading-frame Coriolis force (m₂₂ v r, −m₁₁ u r) then does no
+/// work ((m₂₂ − m₁₁) u v r = 0), so the balance measures the friction alone.
+#[test]
+fn turret_friction_work_equals_the_energy_lost() {
+    let db = database();
+    let sea = sea();
+    let mut m = turret_model(&db, &sea, false);
+    m.drift = None;
+    m.memory = MemoryMethod::Off;
+    m.low_frequency_added_mass[1][1] = m.low_frequency_added_mass[0][0];
+    let init = InitialState {
+        eta: [5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        eta_dot: [0.0, 0.0, 0.0, 0.0, 0.0, 0.02],
+    };
+    let settings = SimulationSettings::new(0.05, 300.0, 20);
+    let free = simulate(&m, init, settings).expect("runs");
+    let e0 = free.energy_j[0];
+    let drift = free.energy_j.iter().fold(0.0f64, |a, e| a.max((e - e0).abs())) / e0;
+    if let Element::Turret(t) = &mut m.mooring[0] {
+        t.friction = Some(TurretFriction {
+            friction_coefficient: 0.1,
+            bearing_radius_m: 5.0,
+            friction_velocity_rad_s: 0.002,
+        });
+    }
+    let rec = simulate(&m, init, settings).expect("runs");
+    let last = rec.energy_j.len() - 1;
+    let balance = rec
+        .energy_j
+        .iter()
+        .zip(&rec.friction_j)
+        .fold(0.0f64, |a, (e, w)| a.max((e + w - e0).abs()))
+        / e0;
+    println!(
+        "E0 {e0:.4e} J; without friction largest change {drift:.2e} of E0; with friction E(300 s) {:.4e} J, friction work {:.4e} J ({:.1} % of E0), balance error {balance:.2e} of E0; yaw rate {:.4} → {:.4} rad/s",
+        rec.energy_j[last],
+        rec.friction_j[last],
+        100.0 * rec.friction_j[last] / e0,
+        free.eta_dot[last][5],
+        rec.eta_dot[last][5]
+    );
+    assert!(rec.friction_j[last] > 0.01 * e0, "the friction takes energy");
+    assert!(balance < 1e-5);
 }

@@ -39,7 +39,7 @@ use moorsim_hydro::{HydroDb, Matrix6, move_reference_point};
 
 use super::line_table::{LineTableOptions, TabulatedTurret};
 use super::retardation::{ReconstructionCheck, Retardation, RetardationOptions};
-use super::state_space::{FitOptions, StateSpaceMemory};
+use super::state_space::{FitOptions, FitSource, StateSpaceMemory};
 use super::wave_loads::FirstOrderWaveLoads;
 use crate::current_load::CurrentLoad;
 use crate::drift_loads::DriftLoads;
@@ -122,6 +122,14 @@ pub struct MooringStep {
     pub stiffness: Matrix6,
     /// Each element's tension at the step's start, N.
     pub tensions_n: Vec<f64>,
+    /// Each turret's line resultant |F| at the step's start (the bearing
+    /// load of its friction; 0 for other elements), N.
+    pub turret_loads_n: Vec<f64>,
+}
+
+/// |(w₀, w₁, w₂)|: the force of a wrench.
+fn norm3(w: &[f64]) -> f64 {
+    (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt()
 }
 
 /// An earth-axes wrench turned into the heading frame of heading ψ.
@@ -174,13 +182,16 @@ impl CumminsModel {
         let at_g = move_reference_point(db, cog_m)?;
         let retardation = Retardation::from_db(&at_g, options.retardation)?;
         let reconstruction = retardation.check(&at_g);
-        let state_space = StateSpaceMemory::fit(
-            &at_g.omega_rad_s,
-            &at_g.added_mass,
-            &at_g.radiation_damping,
-            &retardation,
-            options.fit,
-        )?;
+        let state_space = match options.fit.source {
+            FitSource::Database => StateSpaceMemory::fit(
+                &at_g.omega_rad_s,
+                &at_g.added_mass,
+                &at_g.radiation_damping,
+                &retardation,
+                options.fit,
+            )?,
+            FitSource::Retardation => StateSpaceMemory::fit_retardation(&retardation, options.fit)?,
+        };
         let low_frequency_added_mass = at_g.added_mass_zero_frequency.unwrap_or(at_g.added_mass[0]);
         let mut model = CumminsModel {
             name: db.name.clone(),
@@ -257,9 +268,20 @@ impl CumminsModel {
 
     /// Mooring wrench in the heading frame and each element's tension.
     pub fn mooring_load(&self, eta: &[f64]) -> Result<([f64; 6], Vec<f64>)> {
+        let (w, t, _) = self.mooring_load_and_turret_loads(eta)?;
+        Ok((w, t))
+    }
+
+    /// [`CumminsModel::mooring_load`] and each turret's line resultant |F|
+    /// (0 for the other elements), N.
+    pub(crate) fn mooring_load_and_turret_loads(
+        &self,
+        eta: &[f64],
+    ) -> Result<([f64; 6], Vec<f64>, Vec<f64>)> {
         let pose = Self::pose(eta);
         let mut f = [0.0; 6];
         let mut tensions = Vec::with_capacity(self.mooring.len());
+        let mut loads = Vec::with_capacity(self.mooring.len());
         for (n, e) in self.mooring.iter().enumerate() {
             let (w, t) = match self.tabulated.get(n).and_then(Option::as_ref) {
                 Some(tt) => {
@@ -271,12 +293,43 @@ impl CumminsModel {
                     (l.wrench, l.tension_n)
                 }
             };
+            loads.push(match e {
+                Element::Turret(_) => norm3(&w),
+                _ => 0.0,
+            });
             for k in 0..6 {
                 f[k] += w[k];
             }
             tensions.push(t);
         }
-        Ok((earth_to_heading(&f, eta[5]), tensions))
+        Ok((earth_to_heading(&f, eta[5]), tensions, loads))
+    }
+
+    /// The turrets' bearing friction (heading frame) and its power, W (≤ 0):
+    /// M_f = −μ R_b |F| tanh(ω_rel/ω₀) n of [`crate::mooring::TurretFriction`]
+    /// with n = R e_z, the turret's axis, and the relative yaw rate
+    /// ω_rel = ω · n = ψ̇ cos θ cos φ − θ̇ sin φ (the body-z rate of the ZYX
+    /// Euler rates; the turret keeps its earth heading). `loads_n`: each
+    /// element's |F| ([`MooringStep::turret_loads_n`]).
+    pub fn turret_friction(&self, eta: &[f64], eta_dot: &[f64], loads_n: &[f64]) -> ([f64; 6], f64) {
+        let mut moment = [0.0; 3];
+        let mut power = 0.0;
+        let (sf, cf) = eta[3].sin_cos();
+        let ct = eta[4].cos();
+        let slip = eta_dot[5] * ct * cf - eta_dot[4] * sf;
+        let mut axis: Option<[f64; 3]> = None;
+        for (e, load) in self.mooring.iter().zip(loads_n) {
+            let Element::Turret(t) = e else { continue };
+            let Some(fr) = &t.friction else { continue };
+            let n = *axis.get_or_insert_with(|| Self::pose(eta).arm([0.0, 0.0, 1.0]));
+            let m = fr.moment_n_m(*load, slip);
+            for k in 0..3 {
+                moment[k] += m * n[k];
+            }
+            power += m * slip;
+        }
+        let w = [0.0, 0.0, 0.0, moment[0], moment[1], moment[2]];
+        (earth_to_heading(&w, eta[5]), power)
     }
 
     /// Tabulate the lines of every turret element about their spans at the
@@ -296,8 +349,8 @@ impl CumminsModel {
         Ok(())
     }
 
-    /// Wrench (earth, about G), stiffness and tension of element `k`.
-    fn element_step(&self, k: usize, pose: &Pose) -> Result<([f64; 6], Matrix6, f64)> {
+    /// Wrench (earth, about G), stiffness, tension and turret load |F| of element `k`.
+    fn element_step(&self, k: usize, pose: &Pose) -> Result<([f64; 6], Matrix6, f64, f64)> {
         let e = &self.mooring[k];
         let turret = match (e, self.tabulated.get(k).and_then(Option::as_ref)) {
             (_, Some(tt)) => Some((tt.force_and_stiffness(pose)?, tt.turret.centre_body_m)),
@@ -307,11 +360,16 @@ impl CumminsModel {
         Ok(match turret {
             Some(((f, kp, tmax), centre)) => {
                 let arm = pose.arm(centre);
-                (point_wrench(f, arm), point_stiffness(&kp, f, arm), tmax)
+                (
+                    point_wrench(f, arm),
+                    point_stiffness(&kp, f, arm),
+                    tmax,
+                    norm3(&f),
+                )
             }
             None => {
                 let l = e.load(pose)?;
-                (l.wrench, e.stiffness(pose)?, l.tension_n)
+                (l.wrench, e.stiffness(pose)?, l.tension_n, 0.0)
             }
         })
     }
@@ -325,8 +383,10 @@ impl CumminsModel {
         let mut wrench = [0.0; 6];
         let mut stiffness = [[0.0; 6]; 6];
         let mut tensions_n = Vec::with_capacity(self.mooring.len());
+        let mut turret_loads_n = Vec::with_capacity(self.mooring.len());
         for n in 0..self.mooring.len() {
-            let (w, k, t) = self.element_step(n, &pose)?;
+            let (w, k, t, f) = self.element_step(n, &pose)?;
+            turret_loads_n.push(f);
             for i in 0..6 {
                 wrench[i] += w[i];
                 for j in 0..6 {
@@ -340,6 +400,7 @@ impl CumminsModel {
             wrench,
             stiffness,
             tensions_n,
+            turret_loads_n,
         })
     }
 

@@ -25,6 +25,7 @@
 
 use moorsim_core::error::{Error, Result};
 use moorsim_hydro::{HydroDb, Matrix6};
+use num_complex::Complex64;
 
 use std::f64::consts::PI;
 
@@ -83,6 +84,8 @@ pub struct Retardation {
     omega_rad_s: Vec<f64>,
     /// B at those frequencies (B(0) = 0), tail pieces included.
     damping: Vec<Matrix6>,
+    /// The database's last frequency ω_N, rad/s.
+    database_last_omega_rad_s: f64,
     /// A∞, kg, kg·m, kg·m².
     pub infinite_added_mass: Matrix6,
     /// Where A∞ came from.
@@ -103,6 +106,25 @@ fn linear_cosine(a: f64, fa: f64, b: f64, fb: f64, t: f64) -> f64 {
     let (sb, cb) = (b * t).sin_cos();
     let (sa, ca) = (a * t).sin_cos();
     (fb * sb - fa * sa) / t + beta * (cb - ca) / (t * t)
+}
+
+/// Weights (w_a, w_b) with ∫ₐᵇ f(t) e^{−iωt} dt = w_a f(a) + w_b f(b) for
+/// f linear on [a, b] (exact; Simpson when (b − a)ω is small).
+fn linear_fourier_weights(a: f64, b: f64, w: f64) -> [Complex64; 2] {
+    let l = b - a;
+    if l * w < 1e-3 {
+        let e = |t: f64| Complex64::new((w * t).cos(), -(w * t).sin());
+        let em = e(0.5 * (a + b));
+        return [l / 6.0 * (e(a) + 2.0 * em), l / 6.0 * (2.0 * em + e(b))];
+    }
+    let (sa, ca) = (a * w).sin_cos();
+    let (sb, cb) = (b * w).sin_cos();
+    let d = l * w * w;
+    let cos_a = -sa / w - (cb - ca) / d;
+    let cos_b = sb / w + (cb - ca) / d;
+    let sin_a = ca / w - (sb - sa) / d;
+    let sin_b = -cb / w + (sb - sa) / d;
+    [Complex64::new(cos_a, -sin_a), Complex64::new(cos_b, -sin_b)]
 }
 
 impl Retardation {
@@ -148,6 +170,7 @@ impl Retardation {
             }
         }
         let mut r = Retardation {
+            database_last_omega_rad_s: *db.omega_rad_s.last().expect("checked non-empty"),
             omega_rad_s: omega,
             damping,
             infinite_added_mass: [[0.0; 6]; 6],
@@ -167,6 +190,11 @@ impl Retardation {
         let a = r.infinite_added_mass;
         r.infinite_added_mass = std::array::from_fn(|i| std::array::from_fn(|j| 0.5 * (a[i][j] + a[j][i])));
         Ok(r)
+    }
+
+    /// The database's last frequency ω_N, rad/s.
+    pub fn database_last_omega_rad_s(&self) -> f64 {
+        self.database_last_omega_rad_s
     }
 
     /// K(t), 6×6, N·s/m per s (N/m·… per DOF pair).
@@ -198,6 +226,32 @@ impl Retardation {
     pub fn samples(&self, dt_s: f64) -> Vec<Matrix6> {
         let n = (self.options.memory_s / dt_s).floor() as usize + 1;
         (0..n).map(|m| self.kernel(m as f64 * dt_s)).collect()
+    }
+
+    /// The transfer function of the memory, K(iω) = ∫₀^T K(t) e^{−iωt} dt
+    /// = B̃(ω) + iω[Ã(ω) − A∞], at each of `omega_rad_s`: K linear between
+    /// its samples at `options.dt_s` and each piece transformed exactly
+    /// (Filon's idea: the error is O(dt² K''), independent of ω).
+    pub fn transfer_function(&self, omega_rad_s: &[f64]) -> Vec<[[Complex64; 6]; 6]> {
+        let dt = self.options.dt_s;
+        let samples = self.samples(dt);
+        omega_rad_s
+            .iter()
+            .map(|&w| {
+                let mut h = [[Complex64::new(0.0, 0.0); 6]; 6];
+                for m in 0..samples.len() - 1 {
+                    let (a, b) = (m as f64 * dt, (m + 1) as f64 * dt);
+                    let [wa, wb] = linear_fourier_weights(a, b, w);
+                    let (ka, kb) = (&samples[m], &samples[m + 1]);
+                    for i in 0..6 {
+                        for j in 0..6 {
+                            h[i][j] += wa * ka[i][j] + wb * kb[i][j];
+                        }
+                    }
+                }
+                h
+            })
+            .collect()
     }
 
     /// ∫₀^T K(t) cos ωt dt and ∫₀^T K(t) sin ωt dt (trapezoid on samples).

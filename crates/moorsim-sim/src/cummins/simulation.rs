@@ -91,6 +91,8 @@ pub struct TimeDomainRecord {
     pub energy_j: Vec<f64>,
     /// Energy taken by the radiation memory since t = 0, J.
     pub radiated_j: Vec<f64>,
+    /// Energy dissipated by the turrets' bearing friction since t = 0, J.
+    pub friction_j: Vec<f64>,
 }
 
 impl TimeDomainRecord {
@@ -124,7 +126,8 @@ const ETA: usize = 0;
 const ETA_DOT: usize = 6;
 const SLOW: usize = 12;
 const RADIATED: usize = 15;
-const MEMORY: usize = 16;
+const FRICTION: usize = 16;
+const MEMORY: usize = 17;
 
 /// Velocity history and K table for the direct convolution.
 struct Direct {
@@ -222,11 +225,20 @@ fn derivative(
         (MemoryMethod::Direct, Some(d)) => d.force(half_steps, &nu),
         _ => [0.0; 6],
     };
-    let mooring = match step.mooring {
-        Some(m) => model.mooring_linearised(m, eta),
-        None if model.mooring.is_empty() => [0.0; 6],
-        None => model.mooring_load(eta)?.0,
+    let owned_loads;
+    let (mut mooring, turret_loads): ([f64; 6], &[f64]) = match step.mooring {
+        Some(m) => (model.mooring_linearised(m, eta), m.turret_loads_n.as_slice()),
+        None if model.mooring.is_empty() => ([0.0; 6], &[][..]),
+        None => {
+            let (w, _, loads) = model.mooring_load_and_turret_loads(eta)?;
+            owned_loads = loads;
+            (w, owned_loads.as_slice())
+        }
     };
+    let (friction, friction_power) = model.turret_friction(eta, eta_dot, turret_loads);
+    for k in 3..6 {
+        mooring[k] += friction[k];
+    }
     let mut load = model.load_with(t, eta, eta_dot, &step.waves[half_steps], &mooring);
     for k in 0..6 {
         load[k] -= mu[k];
@@ -239,6 +251,7 @@ fn derivative(
         dy[SLOW + k] = (eta[e] - y[SLOW + k]) / ts;
     }
     dy[RADIATED] = (0..6).map(|k| mu[k] * nu[k]).sum();
+    dy[FRICTION] = -friction_power;
     Ok(())
 }
 
@@ -303,6 +316,7 @@ pub fn simulate(
         tensions_n: Vec::new(),
         energy_j: Vec::new(),
         radiated_j: Vec::new(),
+        friction_j: Vec::new(),
     };
     let mut k1 = vec![0.0; n];
     let mut k2 = vec![0.0; n];
@@ -389,6 +403,7 @@ fn push_sample(
         record.energy_j.push(model.energy(&eta, &eta_dot)?);
     }
     record.radiated_j.push(y[RADIATED]);
+    record.friction_j.push(y[FRICTION]);
     record.eta.push(eta);
     record.eta_dot.push(eta_dot);
     record.tensions_n.push(tensions);

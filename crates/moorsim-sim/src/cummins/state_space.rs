@@ -39,25 +39,59 @@ use num_complex::Complex64;
 
 use super::retardation::Retardation;
 
+/// What the state space is fitted to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FitSource {
+    /// The database's B + iω(A − A∞) at its frequencies
+    /// ([`StateSpaceMemory::fit`]): the model follows the panel method's A and
+    /// B (and their Kramers–Kronig inconsistency).
+    #[default]
+    Database,
+    /// The transfer function of the retardation function K(t)
+    /// ([`StateSpaceMemory::fit_retardation`]): one K for the state space and
+    /// the direct convolution.
+    Retardation,
+}
+
 /// Options of the fit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FitOptions {
-    /// Target coefficient of determination R² of K(iω).
+    /// What is fitted.
+    pub source: FitSource,
+    /// [`FitSource::Database`]: the order is the smallest reaching this
+    /// coefficient of determination R² = 1 − Σ|K̂ − K|²/Σ|K − mean K|²
+    /// (Perez & Fossen's criterion; unconstrained residues, as before).
     pub r_squared: f64,
+    /// Largest fit error accepted, as a fraction of the pair's diagonal
+    /// scale: max_ω |B̂ − B| and max_ω |Â − A| (each over
+    /// √(peak_ii peak_jj) of |B|, resp. |A − A∞|, on the fit band).
+    pub max_error: f64,
     /// Largest number of poles per DOF pair (even).
     pub max_order: usize,
     /// Pairs whose peak |K(iω)| is below this fraction of the diagonal
     /// scale √(peak_ii peak_jj) are taken as zero (symmetry zeros).
     pub negligible: f64,
+    /// Upper end of the fit band, × the database's last frequency
+    /// ([`StateSpaceMemory::fit_retardation`] only).
+    pub band_factor: f64,
+    /// Number of frequencies on the fit band
+    /// ([`StateSpaceMemory::fit_retardation`] only).
+    pub n_frequencies: usize,
 }
 
 impl Default for FitOptions {
-    /// R² ≥ 0.99999, at most 30 poles, pairs below 1e-3 of their scale dropped.
+    /// The database's A, B with R² ≥ 0.99999 (or errors ≤ 0.2 % of scale for
+    /// the retardation function), at most 30 poles, pairs below 1e-3 of their
+    /// scale dropped, the band up to 2 ω_N on 200 frequencies.
     fn default() -> Self {
         FitOptions {
+            source: FitSource::Database,
             r_squared: 0.99999,
+            max_error: 0.002,
             max_order: 30,
             negligible: 1e-3,
+            band_factor: 2.0,
+            n_frequencies: 200,
         }
     }
 }
@@ -86,8 +120,17 @@ pub struct PairFit {
     pub poles: Vec<Pole>,
     /// Number of poles (a conjugate pair counts two).
     pub order: usize,
-    /// R² of the fit at the database frequencies.
+    /// R² of the fit on the fit frequencies.
     pub r_squared: f64,
+    /// max_ω |B̂ − B| over the pair's diagonal scale of |B|.
+    pub damping_error: f64,
+    /// max_ω |Â − A| over the pair's diagonal scale of |A − A∞|.
+    pub added_mass_error: f64,
+    /// Diagonal pairs: min over ω ∈ [0, 10 ω_max] of B̂(ω) over the peak
+    /// of |B| (passivity needs ≥ 0); `None` for the coupling pairs.
+    pub passivity_margin: Option<f64>,
+    /// Whether the fit met [`FitOptions::max_error`] and is passive.
+    pub accepted: bool,
 }
 
 impl PairFit {
@@ -136,8 +179,9 @@ pub struct StateSpaceMemory {
 }
 
 impl StateSpaceMemory {
-    /// Fit every non-negligible pair of K(iω) = B + iω(A − A∞) at the
-    /// database frequencies `omega_rad_s`.
+    /// Fit every non-negligible pair of the database's
+    /// K(iω) = B + iω(A − A∞) at its frequencies `omega_rad_s`, with the
+    /// constraints K̂(0) = 0 and K̂(t = 0) = K(0) of `retardation`.
     pub fn fit(
         omega_rad_s: &[f64],
         added_mass: &[Matrix6],
@@ -146,23 +190,64 @@ impl StateSpaceMemory {
         options: FitOptions,
     ) -> Result<StateSpaceMemory> {
         let a_inf = &retardation.infinite_added_mass;
-        let data = |i: usize, j: usize| -> Vec<Complex64> {
-            omega_rad_s
-                .iter()
-                .enumerate()
-                .map(|(k, w)| Complex64::new(damping[k][i][j], w * (added_mass[k][i][j] - a_inf[i][j])))
-                .collect()
-        };
-        let peak = |i: usize, j: usize| data(i, j).iter().fold(0.0f64, |m, v| m.max(v.norm()));
+        let h: Vec<[[Complex64; 6]; 6]> = omega_rad_s
+            .iter()
+            .enumerate()
+            .map(|(k, w)| {
+                std::array::from_fn(|i| {
+                    std::array::from_fn(|j| {
+                        Complex64::new(damping[k][i][j], w * (added_mass[k][i][j] - a_inf[i][j]))
+                    })
+                })
+            })
+            .collect();
+        Self::fit_data(omega_rad_s, &h, None, options)
+    }
+
+    /// Fit every non-negligible pair of the transfer function of the
+    /// retardation function itself ([`Retardation::transfer_function`]) on
+    /// `n_frequencies` equally spaced frequencies up to `band_factor` ×
+    /// its database's last frequency, with K̂(0) = 0 and K̂(t = 0) = K(0):
+    /// the state space and the direct convolution then represent one K.
+    pub fn fit_retardation(retardation: &Retardation, options: FitOptions) -> Result<StateSpaceMemory> {
+        if !(options.band_factor >= 1.0 && options.n_frequencies >= 8) {
+            return Err(Error::invalid(
+                "radiation memory fit",
+                format!(
+                    "band_factor ({}) must be >= 1 and n_frequencies ({}) >= 8",
+                    options.band_factor, options.n_frequencies
+                ),
+            ));
+        }
+        let top = options.band_factor * retardation.database_last_omega_rad_s();
+        let n = options.n_frequencies;
+        let omega: Vec<f64> = (1..=n).map(|k| top * k as f64 / n as f64).collect();
+        let h = retardation.transfer_function(&omega);
+        Self::fit_data(&omega, &h, Some(&retardation.kernel(0.0)), options)
+    }
+
+    fn fit_data(
+        omega_rad_s: &[f64],
+        h: &[[[Complex64; 6]; 6]],
+        kernel_0: Option<&Matrix6>,
+        options: FitOptions,
+    ) -> Result<StateSpaceMemory> {
+        let data = |i: usize, j: usize| -> Vec<Complex64> { h.iter().map(|m| m[i][j]).collect() };
+        let peak = |i: usize, j: usize| h.iter().fold(0.0f64, |m, v| m.max(v[i][j].norm()));
         let mut pairs = Vec::new();
         for i in 0..6 {
             for j in 0..6 {
-                let scale = (peak(i, i) * peak(j, j)).sqrt();
-                let h = data(i, j);
-                if !(peak(i, j) > options.negligible * scale) {
+                if !(peak(i, j) > options.negligible * (peak(i, i) * peak(j, j)).sqrt()) {
                     continue;
                 }
-                pairs.push(fit_pair(omega_rad_s, &h, (i, j), options)?);
+                let scales = PairScales::new(omega_rad_s, h, i, j);
+                let target = PairTarget {
+                    omega_rad_s,
+                    h: &data(i, j),
+                    kernel_0: kernel_0.map(|k| k[i][j]),
+                    scales,
+                };
+                pairs.push(fit_pair(&target, (i, j), options)?);
             }
         }
         let n_states = pairs.iter().map(PairFit::n_states).sum();
@@ -178,27 +263,75 @@ impl StateSpaceMemory {
     }
 }
 
-/// The smallest order reaching the R² target (or the best one tried).
-pub fn fit_pair(
-    omega_rad_s: &[f64],
-    h: &[Complex64],
-    dofs: (usize, usize),
-    options: FitOptions,
-) -> Result<PairFit> {
-    let mut best: Option<PairFit> = None;
+/// The scales of the order criterion of one pair: √(peak_ii peak_jj) of
+/// |B| and of |A − A∞| = |Im K(iω)|/ω on the fit frequencies.
+#[derive(Debug, Clone, Copy)]
+struct PairScales {
+    damping: f64,
+    added_mass: f64,
+}
+
+impl PairScales {
+    fn new(omega: &[f64], h: &[[[Complex64; 6]; 6]], i: usize, j: usize) -> PairScales {
+        let pb = |d: usize| h.iter().fold(0.0f64, |m, v| m.max(v[d][d].re.abs()));
+        let pa = |d: usize| {
+            h.iter()
+                .zip(omega)
+                .fold(0.0f64, |m, (v, w)| m.max((v[d][d].im / w).abs()))
+        };
+        PairScales {
+            damping: (pb(i) * pb(j)).sqrt().max(1e-300),
+            added_mass: (pa(i) * pa(j)).sqrt().max(1e-300),
+        }
+    }
+}
+
+/// What one pair's fit must match.
+struct PairTarget<'a> {
+    omega_rad_s: &'a [f64],
+    h: &'a [Complex64],
+    /// K(t = 0) of the pair (= lim s K̂(s), the relative-degree-1 constant);
+    /// `None`: unconstrained residues and the R² criterion.
+    kernel_0: Option<f64>,
+    scales: PairScales,
+}
+
+/// **Order criterion**: the smallest order 2, 4, … whose fit has
+/// max_ω |B̂ − B| and max_ω |Â − A| within [`FitOptions::max_error`] of the
+/// pair's scale and is passive to the same level (diagonal pairs:
+/// B̂(ω) ≥ −max_error × scale on [0, 10 ω_max]); if none is, the fit of the
+/// smallest max(B error, A error, passivity violation), with
+/// `accepted = false`.
+fn fit_pair(target: &PairTarget, dofs: (usize, usize), options: FitOptions) -> Result<PairFit> {
+    let mut best: Option<(f64, PairFit)> = None;
     let mut order = 2;
     while order <= options.max_order.max(2) {
-        let fit = vector_fit(omega_rad_s, h, order, dofs)?;
-        let done = fit.r_squared >= options.r_squared;
-        if best.as_ref().is_none_or(|b| fit.r_squared > b.r_squared) {
-            best = Some(fit);
+        // An order whose least squares is singular (poles merged in the
+        // relocation) is skipped.
+        let Ok(mut fit) = vector_fit(target, order, dofs) else {
+            order += 2;
+            continue;
+        };
+        let violation = fit.passivity_margin.map_or(0.0, |m| (-m).max(0.0));
+        let (score, accepted) = match target.kernel_0 {
+            Some(_) => {
+                let score = fit.damping_error.max(fit.added_mass_error).max(violation);
+                (score, score <= options.max_error)
+            }
+            None => (1.0 - fit.r_squared, fit.r_squared >= options.r_squared),
+        };
+        fit.accepted = accepted;
+        let done = fit.accepted;
+        if best.as_ref().is_none_or(|(b, _)| score < *b) {
+            best = Some((score, fit));
         }
         if done {
             break;
         }
         order += 2;
     }
-    best.ok_or_else(|| Error::invalid("radiation memory fit", "no order could be fitted"))
+    best.map(|(_, f)| f)
+        .ok_or_else(|| Error::invalid("radiation memory fit", "no order could be fitted"))
 }
 
 /// Basis functions of one pole at s (one for a real pole, two for a pair).
@@ -263,8 +396,11 @@ fn lstsq(rows: &[Vec<Complex64>], rhs: &[Complex64]) -> Result<Vec<f64>> {
     Ok(out)
 }
 
-/// Vector fitting of `h` at s = iω with `order` poles.
-fn vector_fit(omega: &[f64], h: &[Complex64], order: usize, dofs: (usize, usize)) -> Result<PairFit> {
+/// Vector fitting of the target at s = iω with `order` poles; the residues
+/// by least squares with the two constraints K̂(0) = 0 and Σ r = K(0)
+/// ([`constrained_residues`]).
+fn vector_fit(target: &PairTarget, order: usize, dofs: (usize, usize)) -> Result<PairFit> {
+    let (omega, h) = (target.omega_rad_s, target.h);
     if omega.len() < order + 2 {
         return Err(Error::invalid(
             "radiation memory fit",
@@ -334,9 +470,14 @@ fn vector_fit(omega: &[f64], h: &[Complex64], order: usize, dofs: (usize, usize)
         }
         poles = next;
     }
-    // Residues with the final poles.
-    let rows: Vec<Vec<Complex64>> = omega.iter().map(|&w| basis_row(&poles, s_of(w))).collect();
-    let x = lstsq(&rows, h)?;
+    // Residues with the final poles, constraint rows first.
+    let x = match target.kernel_0 {
+        Some(k0) => constrained_residues(&poles, target, k0)?,
+        None => {
+            let rows: Vec<Vec<Complex64>> = omega.iter().map(|&w| basis_row(&poles, s_of(w))).collect();
+            lstsq(&rows, h)?
+        }
+    };
     let mut fitted = Vec::new();
     let mut k = 0;
     for &p in &poles {
@@ -359,14 +500,119 @@ fn vector_fit(omega: &[f64], h: &[Complex64], order: usize, dofs: (usize, usize)
         order: n_basis(&poles),
         poles: fitted,
         r_squared: 0.0,
+        damping_error: 0.0,
+        added_mass_error: 0.0,
+        passivity_margin: None,
+        accepted: false,
     };
     let mean: Complex64 = h.iter().sum::<Complex64>() / h.len() as f64;
     let ss_tot: f64 = h.iter().map(|v| (v - mean).norm_sqr()).sum();
-    let ss_res: f64 = omega
-        .iter()
-        .zip(h)
-        .map(|(&w, v)| (fit.response(w) - v).norm_sqr())
-        .sum();
+    let mut ss_res = 0.0;
+    for (&w, v) in omega.iter().zip(h) {
+        let d = fit.response(w) - v;
+        ss_res += d.norm_sqr();
+        fit.damping_error = fit.damping_error.max(d.re.abs() / target.scales.damping);
+        fit.added_mass_error = fit
+            .added_mass_error
+            .max((d.im / w).abs() / target.scales.added_mass);
+    }
     fit.r_squared = if ss_tot > 0.0 { 1.0 - ss_res / ss_tot } else { 1.0 };
+    if dofs.0 == dofs.1 {
+        let top = 10.0 * omega.last().copied().unwrap_or(1.0);
+        let margin = (0..=4000)
+            .map(|k| fit.response(top * k as f64 / 4000.0).re)
+            .fold(f64::INFINITY, f64::min);
+        fit.passivity_margin = Some(margin / target.scales.damping);
+    }
     Ok(fit)
+}
+
+/// Residues of the basis of `poles` by least squares on the target, with
+/// K̂(0) = Σ φ(0)·x = 0 and K̂(t = 0) = Σ 2 Re r (pairs) + r (real) = K(0)
+/// imposed exactly by elimination: two unknowns x_B (the pivots of the
+/// 2 × n constraint matrix C) are x_B = C_B⁻¹(d − C_N x_N), and x_N solves the
+/// reduced least squares (A_N − A_B C_B⁻¹ C_N) x_N = h − A_B C_B⁻¹ d.
+fn constrained_residues(poles: &[Complex64], target: &PairTarget, kernel_0: f64) -> Result<Vec<f64>> {
+    let zero = Complex64::new(0.0, 0.0);
+    let c0: Vec<f64> = basis_row(poles, zero).iter().map(|v| v.re).collect();
+    let mut c1: Vec<f64> = Vec::with_capacity(c0.len());
+    for &p in poles {
+        if p.im > 0.0 {
+            c1.extend([2.0, 0.0]);
+        } else {
+            c1.push(1.0);
+        }
+    }
+    let n = c0.len();
+    let rows: Vec<Vec<Complex64>> = target
+        .omega_rad_s
+        .iter()
+        .map(|&w| basis_row(poles, Complex64::new(0.0, w)))
+        .collect();
+    if n < 3 {
+        return lstsq(&rows, target.h);
+    }
+    // Pivots: the largest entry of c1, then of c0 reduced by it.
+    let p1 = (0..n)
+        .max_by(|&a, &b| c1[a].abs().total_cmp(&c1[b].abs()))
+        .expect("n > 0");
+    let red = |k: usize| c0[k] - c0[p1] * c1[k] / c1[p1];
+    let p2 = (0..n)
+        .filter(|&k| k != p1)
+        .max_by(|&a, &b| red(a).abs().total_cmp(&red(b).abs()))
+        .expect("n > 1");
+    // C_B = [[c0[p1], c0[p2]], [c1[p1], c1[p2]]] (rows: constraint 0, 1).
+    let det = c0[p1] * c1[p2] - c0[p2] * c1[p1];
+    if !(det.abs() > 1e-14 * (c0[p1].abs() + c0[p2].abs()) * (c1[p1].abs() + c1[p2].abs())) {
+        return Err(Error::invalid(
+            "radiation memory fit",
+            "the constraints K̂(0) = 0 and Σ r = K(0) are dependent for these poles",
+        ));
+    }
+    let inv = [[c1[p2] / det, -c0[p2] / det], [-c1[p1] / det, c0[p1] / det]];
+    let d = [0.0, kernel_0];
+    // x_B = g − G x_N with g = C_B⁻¹ d, G = C_B⁻¹ C_N.
+    let g = [
+        inv[0][0] * d[0] + inv[0][1] * d[1],
+        inv[1][0] * d[0] + inv[1][1] * d[1],
+    ];
+    let free: Vec<usize> = (0..n).filter(|&k| k != p1 && k != p2).collect();
+    let gm: Vec<[f64; 2]> = free
+        .iter()
+        .map(|&k| {
+            [
+                inv[0][0] * c0[k] + inv[0][1] * c1[k],
+                inv[1][0] * c0[k] + inv[1][1] * c1[k],
+            ]
+        })
+        .collect();
+    let reduced: Vec<Vec<Complex64>> = rows
+        .iter()
+        .map(|r| {
+            free.iter()
+                .zip(&gm)
+                .map(|(&k, gk)| r[k] - r[p1] * gk[0] - r[p2] * gk[1])
+                .collect()
+        })
+        .collect();
+    let rhs: Vec<Complex64> = rows
+        .iter()
+        .zip(target.h)
+        .map(|(r, &hk)| hk - r[p1] * g[0] - r[p2] * g[1])
+        .collect();
+    let xn = if free.is_empty() {
+        Vec::new()
+    } else {
+        lstsq(&reduced, &rhs)?
+    };
+    let mut x = vec![0.0; n];
+    let (mut b1, mut b2) = (g[0], g[1]);
+    for ((&k, gk), v) in free.iter().zip(&gm).zip(&xn) {
+        x[k] = *v;
+        b1 -= gk[0] * v;
+        b2 -= gk[1] * v;
+    }
+    x[p1] = b1;
+    x[p2] = b2;
+    Ok(x)
 }

@@ -160,6 +160,84 @@ fn extremes_of_a_narrow_band_record() {
     assert!(mu < 3.175 && b > 0.0);
 }
 
+/// The most probable maximum against theory for a Gaussian process of
+/// known spectrum (σ = 1, flat on 0.9–1.1 rad/s, 200 components of equal
+/// amplitude, random phases; 60 seeds of 2 000 s at 0.25 s). The reference
+/// comes from the spectrum alone: N = T ν₀ cycles, ν₀ = √(m₂/m₀)/2π (Rice),
+/// and the exact mode x* of the largest of N Rayleigh peaks, from
+/// d/dx[F(x)^N] density = 0: (N − 1) 2u e^{−u} = (1 − e^{−u})(2u − 1),
+/// u = x*²/2σ² (Ochi 1990 §8.2; ≈ σ√(2 ln N), 0.6 % above it at N ≈ 320).
+/// * The records' Rayleigh MPM (x̄ + s√(2 ln n_peaks), each from its own
+///   σ and peaks) averaged over the seeds equals σ√(2 ln N) within three
+///   standard errors of that mean (the seeds' spread / √60; n_peaks ≈ T ν₀
+///   for a narrow band).
+/// * The Gumbel location of the 60 maxima (method of moments) is printed
+///   beside x*, not asserted: it came out −5.9 % (3 se = 4.5 %), as the
+///   maxima of a narrow band (δ ≈ 0.06) are lower than those of N
+///   independent Rayleigh peaks — successive peaks are correlated over
+///   ~2π/Δω (5 cycles), which the iid-peak reference ignores (Vanmarcke
+///   1975's clumping); a reference for the over-seeds MPM that accounts for
+///   it is still to do.
+#[test]
+fn mpm_of_a_gaussian_process_equals_the_theory() {
+    const N_SEEDS: usize = 60;
+    const DURATION_S: f64 = 2000.0;
+    const DT_S: f64 = 0.25;
+    let omega: Vec<f64> = (0..200).map(|j| 0.9 + 0.2 * (j as f64 + 0.5) / 200.0).collect();
+    let amplitude = (2.0 / 200.0f64).sqrt();
+    let m0: f64 = omega.len() as f64 * 0.5 * amplitude * amplitude;
+    let m2: f64 = omega.iter().map(|w| 0.5 * amplitude * amplitude * w * w).sum();
+    let cycles = DURATION_S * (m2 / m0).sqrt() / (2.0 * std::f64::consts::PI);
+    let mut u = cycles.ln();
+    for _ in 0..100 {
+        u = -((1.0 - (-u).exp()) * (2.0 * u - 1.0) / (2.0 * u * (cycles - 1.0))).ln();
+    }
+    let mode = m0.sqrt() * (2.0 * u).sqrt();
+    let rayleigh = m0.sqrt() * (2.0 * cycles.ln()).sqrt();
+    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        moorsim_waves::synthesis::unit_interval_from_u64(state)
+    };
+    let n = (DURATION_S / DT_S) as usize;
+    let (mut maxima, mut mpms) = (Vec::new(), Vec::new());
+    for _ in 0..N_SEEDS {
+        // Rotating phasors: z_j ← z_j e^{iω_j dt}.
+        let mut z: Vec<Complex64> = omega
+            .iter()
+            .map(|_| Complex64::from_polar(amplitude, 2.0 * std::f64::consts::PI * next()))
+            .collect();
+        let rot: Vec<Complex64> = omega
+            .iter()
+            .map(|w| Complex64::from_polar(1.0, w * DT_S))
+            .collect();
+        let x: Vec<f64> = (0..n)
+            .map(|_| {
+                let v = z.iter().map(|c| c.re).sum();
+                z.iter_mut().zip(&rot).for_each(|(c, r)| *c *= r);
+                v
+            })
+            .collect();
+        let e = extremes::Extremes::of("gaussian", &x).unwrap();
+        mpms.push(e.mpm_rayleigh);
+        maxima.push(e.max);
+    }
+    let mean_mpm = moorsim_core::stats::mean(&mpms);
+    let se_mpm = moorsim_core::stats::std_dev(&mpms) / (N_SEEDS as f64).sqrt();
+    let (mu, b) = gumbel_mpm(&maxima).unwrap();
+    let se = 1.4 * b / (N_SEEDS as f64).sqrt();
+    println!(
+        "N = {cycles:.1} cycles: Rayleigh MPM σ√(2 ln N) {rayleigh:.4}, records' mean {mean_mpm:.4} ({:+.2} %, 3 se = {:.2} %); exact mode {mode:.4}, Gumbel location {mu:.4} ({:+.2} %, 3 se = {:.2} %), scale {b:.4}",
+        100.0 * (mean_mpm / rayleigh - 1.0),
+        300.0 * se_mpm / rayleigh,
+        100.0 * (mu / mode - 1.0),
+        300.0 * se / mode
+    );
+    assert!((mean_mpm - rayleigh).abs() < 3.0 * se_mpm);
+}
+
 /// The rotating-phasor stage loads of one step equal the per-stage
 /// evaluation at t, t + h/2, t + h for the same (frozen) slow position
 /// and heading, to rounding (1e-12 of the load scale): the same sum

@@ -411,14 +411,14 @@ fn energy_is_conserved_and_radiated_energy_equals_work() {
 /// measures the fit.
 ///
 /// **Fails today (ignored)**, closer than before: σ heave +0.19 %, roll
-/// +0.75 %, pitch −0.04 %; worst sample 2.34 / 5.70 / 2.44 % of σ (was
+/// +0.75 %, pitch −0.04 %; worst sample 2.33 / 5.69 / 2.43 % of σ (was
 /// 10.6 / 11.9 / 12.0 % with the unconstrained fit of the database's A, B).
 /// Roll (ζ 0.014) misses 5 %: its pairs' fits stop at 0.15–0.8 % errors
-/// (the 0.2 % order criterion not met within 40 poles for most pairs; the
-/// heave pair is non-passive by 5 % of its peak), and the light damping
+/// (the 0.2 % order criterion met by one pair of ten within 30 poles;
+/// the heave pair is non-passive by 5 % of its peak), and the light damping
 /// turns that into phase over the record.
 #[test]
-#[ignore = "roll: worst sample 5.7 % of sigma (criterion 5 %); heave 2.3 %, pitch 2.4 % pass: see the doc comment"]
+#[ignore = "roll: worst sample 5.69 % of sigma (criterion 5 %); heave 2.33 %, pitch 2.43 % pass: see the doc comment"]
 fn state_space_and_direct_convolution_agree() {
     let db = database();
     let g = at_g(&db);

@@ -102,7 +102,10 @@ fn fore_aft_symmetry_and_timman_newman() {
     // x-parity of the mode's generalised normal under x → −x: n₁ odd, n₂, n₃
     // even, (x × n)₁ even, (x × n)₂, (x × n)₃ odd
     let odd = [true, false, false, false, true, true];
-    for (name, m) in [("dA/dU", low.added_mass_d_speed), ("dB/dU", low.damping_d_speed)] {
+    for (name, m, wl) in [
+        ("dA/dU", low.added_mass_d_speed, low.added_mass_d_speed_waterline),
+        ("dB/dU", low.damping_d_speed, low.damping_d_speed_waterline),
+    ] {
         let big = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
         println!("{name} (max {big:.4e}), relative:");
         for i in 0..6 {
@@ -111,11 +114,28 @@ fn fore_aft_symmetry_and_timman_newman() {
         let tn = (0..6)
             .flat_map(|i| (0..6).map(move |j| (i, j)))
             .fold(0.0f64, |a, (i, j)| a.max((m[i][j] + m[j][i]).abs()));
+        let defect = (0..6)
+            .flat_map(|i| (0..6).map(move |j| (i, j)))
+            .fold(0.0f64, |a, (i, j)| a.max((m[i][j] + m[j][i] - wl[i][j]).abs()));
+        let wl_big = wl.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
         println!(
-            "{name}: Timman–Newman residual max |m_kj + m_jk| = {:.3} of the largest entry",
-            tn / big
+            "{name}: Timman–Newman residual max |m_kj + m_jk| = {:.4} of the largest entry; \
+             waterline prediction max {:.4}; residual − prediction {:.2e}",
+            tn / big,
+            wl_big / big,
+            defect / big
         );
         assert!(big > 0.0);
+        // Timman–Newman with the uniform stream: m_kj + m_jk is the waterline
+        // integral of the free-surface condition (docs/theory/bem.md §7),
+        // computed independently from the zero-speed potentials on the
+        // waterline. Observed 1.2e-2 (A) and 3.5e-2 (B) of the largest entry;
+        // 5e-2 allows the midpoint rule on 64 waterline segments and the
+        // one-point G₁ rule (h/R ≈ 0.1, errors O(h)).
+        assert!(
+            defect < 5e-2 * big,
+            "{name}: Timman–Newman defect − waterline = {defect}"
+        );
         for i in 0..6 {
             for j in 0..6 {
                 if odd[i] == odd[j] {
@@ -146,18 +166,31 @@ fn wigley_hull_timman_newman_residual() {
     let omega = (0.4 * G).sqrt();
     let low = solve_low_speed(&b, &s, omega, 180.0, 0.3).expect("low speed");
     let odd = [true, false, false, false, true, true];
-    for (name, m) in [("dA/dU", low.added_mass_d_speed), ("dB/dU", low.damping_d_speed)] {
+    for (name, m, wl) in [
+        ("dA/dU", low.added_mass_d_speed, low.added_mass_d_speed_waterline),
+        ("dB/dU", low.damping_d_speed, low.damping_d_speed_waterline),
+    ] {
         let big = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
         println!("Wigley {name} (max {big:.4e}), relative:");
+        for i in 0..6 {
+            println!("  wl {:?}", wl[i].map(|v| (v / big * 1e4).round() / 1e4));
+        }
         for i in 0..6 {
             println!("  {:?}", m[i].map(|v| (v / big * 1e4).round() / 1e4));
         }
         let tn = (0..6)
             .flat_map(|i| (0..6).map(move |j| (i, j)))
             .fold(0.0f64, |a, (i, j)| a.max((m[i][j] + m[j][i]).abs()));
+        let defect = (0..6)
+            .flat_map(|i| (0..6).map(move |j| (i, j)))
+            .fold(0.0f64, |a, (i, j)| a.max((m[i][j] + m[j][i] - wl[i][j]).abs()));
+        let wl_big = wl.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
         println!(
-            "Wigley {name}: Timman–Newman residual max |m_kj + m_jk| = {:.3} of the largest entry",
-            tn / big
+            "Wigley {name}: Timman–Newman residual max |m_kj + m_jk| = {:.4} of the largest entry; \
+             waterline prediction max {:.4}; residual − prediction {:.2e}",
+            tn / big,
+            wl_big / big,
+            defect / big
         );
         for i in 0..6 {
             for j in 0..6 {

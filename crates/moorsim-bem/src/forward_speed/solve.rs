@@ -21,18 +21,24 @@
 //! diffraction condition −∂φ_I/∂n is exact (the incident wave of fluid-frame
 //! frequency ω₀ = ω_e + kU cos β, wave number k = ω₀²/g): V₁ = 0.
 //!
-//! Pressure p = −ρ(iω_e − U∂ₓ)φ (A.2.6.2.3), force F_k = −∫∫p n_k dS:
+//! Pressure p = −ρ(iω_e − U∂ₓ)φ (A.2.6.2.3), force F_k = −∫∫p n_k dS, with the
+//! convective part by Tuck's theorem (Ogilvie & Tuck 1969, waterline term
+//! dropped): −ρU∫∂ₓφ n_k → −ρU∫m̂_k φ, m̂ = (0, 0, 0, 0, n₃, −n₂):
 //!
 //! ```text
-//! F_kj = iω_eρ∫(φ₀ + τφ₁)_j n_k − ρU∫∂ₓφ₀_j n_k = −iω_e a_kj − b_kj  (per unit velocity),
-//! X_k = iω₀ρ∫φ_I n_k + iω_eρ∫(φ_D0 + τφ_D1) n_k − ρU∫∂ₓφ_D0 n_k,
+//! F_kj = iω_eρ∫(φ₀ + τφ₁)_j n_k − ρU∫m̂_k φ₀_j = −iω_e a_kj − b_kj  (per unit velocity),
+//! X_k = iω₀ρ∫φ_I n_k + iω_eρ∫(φ_D0 + τφ_D1) n_k − ρU∫m̂_k φ_D0,
 //! ```
 //!
 //! and the motions at ω_e: [−ω_e²(M + A) + iω_e(B + B_ext) + C + C_ext]ξ = X.
-//! Checks: U = 0 is the zero-speed solution exactly; fore–aft symmetry. Not
-//! yet met: Timman & Newman (1962), a_kj(U) = a_jk(−U). The m-term parts have
-//! the Salvesen–Tuck–Faltinsen signs; the convective-pressure parts do not
-//! (docs/validation/bem.md). These coefficients are not validated.
+//! The m-term and convective parts are antisymmetric (Timman & Newman 1962)
+//! by zero-speed reciprocity; the G₁ part is not: ∂a_kj/∂U + ∂a_jk/∂U =
+//! (2ω_eρ/g) Im L_kj, ∂b_kj/∂U + ∂b_jk/∂U = (2ω_e²ρ/g) Re L_kj with the
+//! waterline integral L_kj = ∮φ₀_kφ₀_j ν₁ dl of the uniform-stream free-surface
+//! condition (the stream crosses the waterline; the double-body flow, not
+//! done, removes it). Checks: U = 0 is the zero-speed solution exactly;
+//! fore–aft symmetry; the Timman–Newman defect equals the waterline integral
+//! (docs/theory/bem.md §7, docs/validation/bem.md).
 
 use num_complex::Complex64 as C;
 use rayon::prelude::*;
@@ -44,7 +50,8 @@ use super::green_o_tau::o_tau_part;
 use crate::analysis::AnalysisSpec;
 use crate::body::BemBody;
 use crate::solver::{
-    FieldSolution, Formulation, FreeSurface, assemble, gauss_points_2x2, incident_deep, solve,
+    FieldSolution, Formulation, FreeSurface, assemble, gauss_points_2x2, incident_deep, potential_at_points,
+    solve,
 };
 
 const ZERO: C = C::new(0.0, 0.0);
@@ -69,6 +76,12 @@ pub struct LowSpeedFrequency {
     /// ∂A/∂U and ∂B/∂U at U = 0 and fixed ω_e (kg·s/m, kg/m …).
     pub added_mass_d_speed: Matrix6,
     pub damping_d_speed: Matrix6,
+    /// The Timman–Newman defect of the uniform stream predicted by the
+    /// free-surface waterline integral: ∂a_kj/∂U + ∂a_jk/∂U = (2ω_eρ/g) Im L_kj,
+    /// ∂b_kj/∂U + ∂b_jk/∂U = (2ω_e²ρ/g) Re L_kj, L_kj = ∮φ₀_k φ₀_j ν₁ dl
+    /// (module docs). Zero for a stream that follows the hull at the waterline.
+    pub added_mass_d_speed_waterline: Matrix6,
+    pub damping_d_speed_waterline: Matrix6,
     /// Excitation and motions per unit wave amplitude at ω_e.
     pub excitation: [C; 6],
     pub rao: [C; 6],
@@ -197,23 +210,75 @@ fn zero_order_rhs(body: &BemBody, omega0: f64, k: f64, g: f64, beta: f64) -> (Ve
     (rhs, inc)
 }
 
-/// V₁ − n·∇(−(1/4π)∫σ₀G₁): radiation m-terms −i m_j/K_e, none for diffraction.
+/// The O(τ) right-hand sides (per unit τ): first the 6 radiation m-terms
+/// −i m̂_j/K_e (m̂ = (0, 0, 0, 0, n₃, −n₂)), then, per problem, the G₁ part
+/// −n·∇(−(1/4π)∫σ₀G₁). Split so that the force can take the m-term part and
+/// the Green-function part apart (Timman–Newman, module docs).
 fn first_order_rhs(body: &BemBody, k_e: f64, g1: &[Vec<(C, [C; 3])>]) -> Vec<Vec<C>> {
-    (0..g1.len())
-        .map(|p| {
-            body.elements
-                .iter()
-                .enumerate()
-                .map(|(i, el)| {
-                    let n = el.flat.normal;
-                    let m = [0.0, 0.0, 0.0, 0.0, n[2], -n[1]];
-                    let v1 = if p < 6 { C::new(0.0, -m[p] / k_e) } else { ZERO };
-                    let gr = g1[p][i].1;
-                    v1 - (gr[0] * n[0] + gr[1] * n[1] + gr[2] * n[2])
-                })
-                .collect()
-        })
-        .collect()
+    let m_terms = (0..6).map(|p| {
+        body.elements
+            .iter()
+            .map(|el| C::new(0.0, -m_hat(el.flat.normal)[p] / k_e))
+            .collect::<Vec<C>>()
+    });
+    let green = g1.iter().map(|gp| {
+        body.elements
+            .iter()
+            .zip(gp)
+            .map(|(el, (_, gr))| {
+                let n = el.flat.normal;
+                -(gr[0] * n[0] + gr[1] * n[1] + gr[2] * n[2])
+            })
+            .collect::<Vec<C>>()
+    });
+    m_terms.chain(green).collect()
+}
+
+/// The uniform-stream m-terms per unit speed, m̂ = (0, 0, 0, 0, n₃, −n₂).
+fn m_hat(n: [f64; 3]) -> [f64; 6] {
+    [0.0, 0.0, 0.0, 0.0, n[2], -n[1]]
+}
+
+/// The free-surface waterline integral L_jk = ∮ φ₀_j φ₀_k ν₁ dl of the
+/// zero-speed radiation potentials (per unit velocity; ν the horizontal
+/// normal of the waterline out of the body), on the waterline itself.
+fn waterline_products(
+    body: &BemBody,
+    fs: FreeSurface,
+    settings: &crate::solver::SolverSettings,
+    sigma0: &[Vec<C>],
+) -> [[C; 6]; 6] {
+    let segments = crate::drift::waterline_segments(body);
+    let points: Vec<[f64; 3]> = segments.iter().map(|s| s.1).collect();
+    let phi = potential_at_points(body, fs, settings, &points, &sigma0[..6]);
+    let mut l = [[ZERO; 6]; 6];
+    for (s, &(e, _, len)) in segments.iter().enumerate() {
+        let n = body.elements[e].flat.normal;
+        let nh = (n[0] * n[0] + n[1] * n[1]).sqrt();
+        if nh <= 0.0 {
+            continue;
+        }
+        let w = n[0] / nh * len;
+        for (row, pj) in l.iter_mut().zip(&phi) {
+            for (v, pk) in row.iter_mut().zip(&phi) {
+                *v += pj[s] * pk[s] * w;
+            }
+        }
+    }
+    l
+}
+
+/// ∫∫ f m̂_k dS over the body, all six k (m̂ of [`m_hat`]).
+fn tuck_integral(body: &BemBody, f: impl Fn(usize) -> C) -> [C; 6] {
+    let mut out = [ZERO; 6];
+    for j in body.body_indices() {
+        let el = &body.elements[j];
+        let (v, m) = (f(j), m_hat(el.flat.normal));
+        for (k, o) in out.iter_mut().enumerate() {
+            *o += v * (m[k] * el.flat.area);
+        }
+    }
+    out
 }
 
 fn velocity_of(sol: &FieldSolution) -> Result<&Vec<Vec<[C; 3]>>> {
@@ -274,28 +339,38 @@ pub fn solve_low_speed(
     let sol1 = solve(body, &inf, &rhs1)?;
     let (u0, u1) = (velocity_of(&sol0)?, velocity_of(&sol1)?);
     let np = rhs0.len();
+    // the O(τ) part of problem p: the m-term solution (radiation) + the G₁ part
+    let parts = |p: usize| -> Vec<usize> { if p < 6 { vec![p, 6 + p] } else { vec![6 + p] } };
+    let first_phi =
+        |p: usize, i: usize| -> C { parts(p).iter().map(|&q| sol1.potential[q][i]).sum::<C>() + g1[p][i].0 };
     let potential: Vec<Vec<C>> = (0..np)
         .map(|p| {
             (0..body.elements.len())
-                .map(|i| sol0.potential[p][i] + (sol1.potential[p][i] + g1[p][i].0) * tau)
+                .map(|i| sol0.potential[p][i] + first_phi(p, i) * tau)
                 .collect()
         })
         .collect();
     let velocity: Vec<Vec<[C; 3]>> = (0..np)
         .map(|p| {
             (0..body.elements.len())
-                .map(|i| std::array::from_fn(|c| u0[p][i][c] + (u1[p][i][c] + g1[p][i].1[c]) * tau))
+                .map(|i| {
+                    std::array::from_fn(|c| {
+                        let v1: C = parts(p).iter().map(|&q| u1[q][i][c]).sum();
+                        u0[p][i][c] + (v1 + g1[p][i].1[c]) * tau
+                    })
+                })
                 .collect()
         })
         .collect();
     let iwr = C::new(0.0, we * rho);
-    // per unit τ: iω_eρ∫φ₁ n_k − ρ(g/ω_e)∫∂ₓφ₀ n_k
+    // per unit τ: iω_eρ∫φ₁ n_k − ρ(g/ω_e)∫m̂_k φ₀ (the convective pressure by
+    // Tuck's theorem, module docs)
     let force = |p: usize| -> ([C; 6], [C; 6]) {
         let f0 = surface_integral(body, |i| sol0.potential[p][i]);
-        let f1 = surface_integral(body, |i| sol1.potential[p][i] + g1[p][i].0);
-        let fx = surface_integral(body, |i| u0[p][i][0]);
+        let f1 = surface_integral(body, |i| first_phi(p, i));
+        let conv = tuck_integral(body, |i| sol0.potential[p][i]);
         let zeroth = f0.map(|v| iwr * v);
-        let first: [C; 6] = std::array::from_fn(|kk| iwr * f1[kk] - fx[kk] * (rho * g / we));
+        let first: [C; 6] = std::array::from_fn(|kk| iwr * f1[kk] - conv[kk] * (rho * g / we));
         (zeroth, first)
     };
     let mut a = [[0.0; 6]; 6];
@@ -313,6 +388,9 @@ pub fn solve_low_speed(
             b_u[kk][j] = -f1[kk].re * per_speed;
         }
     }
+    let l = waterline_products(body, fs, &settings, &sol0.sigma);
+    let waterline_a = l.map(|r| r.map(|v| 2.0 * we * rho / g * v.im));
+    let waterline_b = l.map(|r| r.map(|v| 2.0 * we * we * rho / g * v.re));
     let fk = surface_integral(body, |i| inc[i].0).map(|v| C::new(0.0, omega_rad_s * rho) * v);
     let (d0, d1) = force(6);
     let excitation: [C; 6] = std::array::from_fn(|kk| fk[kk] + d0[kk] + d1[kk] * tau);
@@ -327,6 +405,8 @@ pub fn solve_low_speed(
         damping: b,
         added_mass_d_speed: a_u,
         damping_d_speed: b_u,
+        added_mass_d_speed_waterline: waterline_a,
+        damping_d_speed_waterline: waterline_b,
         excitation,
         rao,
         potential,

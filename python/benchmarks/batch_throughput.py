@@ -2,8 +2,10 @@
 (environment 1, 2 h simulated, 12 wind-current angles x 3 seeds) on a
 LocalCluster of one worker per core vs one after another in this process,
 interleaved `--repeat` times; and the overhead per run of the cluster
-(scheduling, pickling, gathering): the same 36 tasks, same scattered case
-and arguments, with the run itself left out.
+(scheduling, pickling, gathering) two ways: the batch's worker time not
+spent in a run (wall x workers - the runs' own times, per run), and the
+same 36 tasks (same scattered case and arguments) with the run left out.
+The load average is printed beside each round (the machine is shared).
 
     .venv/bin/python python/benchmarks/batch_throughput.py [--repeat 3] [--workers 2]
 
@@ -35,22 +37,25 @@ def batch_dict() -> dict:
     }
 
 
-def _noop(case, name, overrides, run_dir):
+def _noop(case, name, overrides, run_dir, databases=None):
     """What a batch task does around the run: unpickle the arguments, return a row-sized dict."""
     return {"name": name, "status": "done", "error": "", "headline": {f"c{i}": 1.0 for i in range(20)}, "seconds": 0.0}
 
 
-def overhead_per_run_s(client, b: mb.Batch) -> float:
+def noop_worker_ms_per_run(client, b: mb.Batch, workers: int) -> float:
+    """The same 36 tasks as the batch (the scattered case, the same
+    arguments, a row-sized result gathered as they complete), the run left
+    out: the worker time each task costs, wall x workers / tasks (ms)."""
     from distributed import as_completed
 
     case, _ = mb._prepare(b)
     shared = client.scatter(case, broadcast=True)
     t = time.perf_counter()
-    futures = [client.submit(_noop, shared, r.name, moorsim.case.overrides_json(r.overrides), "/nonexistent",
+    futures = [client.submit(_noop, shared, r.name, moorsim.case.overrides_json(r.overrides), "/nonexistent", None,
                              key=f"noop-{time.time_ns()}-{i}", pure=False) for i, r in enumerate(b.runs)]
     for f in as_completed(futures):
         f.result()
-    return (time.perf_counter() - t) / len(b.runs)
+    return (time.perf_counter() - t) * workers / len(b.runs) * 1e3
 
 
 def main() -> None:
@@ -68,11 +73,17 @@ def main() -> None:
     cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None,
                            silence_logs=logging.ERROR, env={"RAYON_NUM_THREADS": "1"})
     client = Client(cluster)
-    print(f"cluster start: {time.perf_counter() - t:.1f} s, {a.workers} workers")
+    print(f"cluster start: {time.perf_counter() - t:.1f} s, {a.workers} workers; serial runs with "
+          f"RAYON_NUM_THREADS={os.environ.get('RAYON_NUM_THREADS', '1 (set by the batch)')}")
     scratch = Path(tempfile.mkdtemp(prefix="moorsim-batch-bench-"))
-    serial, dask, ratios, overheads = [], [], [], []
+    ratios, batch_over, noop_over, loads, prep = [], [], [], [], []
+    serial, dask = [], []
     try:
         for i in range(a.repeat):
+            load = os.getloadavg()[0]
+            t = time.perf_counter()
+            mb._prepare(b)
+            prep.append(time.perf_counter() - t)
             t = time.perf_counter()
             ts = mb.run(b, scheduler="serial", out=scratch / f"serial-{i}", progress=False)
             serial.append(time.perf_counter() - t)
@@ -80,10 +91,17 @@ def main() -> None:
             td = mb.run(b, scheduler=client, out=scratch / f"dask-{i}", progress=False)
             dask.append(time.perf_counter() - t)
             assert ts.rows == td.rows, "the cluster's table differs from the serial one"
+            assert all(r["status"] == "done" for r in td.rows), td.failed
             ratios.append(serial[-1] / dask[-1])
-            overheads.append(overhead_per_run_s(client, b))
-            print(f"round {i + 1}: serial {serial[-1]:.2f} s, cluster {dask[-1]:.2f} s, "
-                  f"ratio {ratios[-1]:.2f}, overhead {overheads[-1] * 1e3:.1f} ms/run", flush=True)
+            # worker time not spent in a run, per run: wall x workers - sum of run times
+            batch_over.append((dask[-1] * a.workers - sum(td.seconds.values())) / len(b.runs) * 1e3)
+            noop_over.append(noop_worker_ms_per_run(client, b, a.workers))
+            loads.append((load, os.getloadavg()[0]))
+            print(f"round {i + 1}: serial {serial[-1]:.2f} s (runs {sum(ts.seconds.values()):.2f} s), cluster "
+                  f"{dask[-1]:.2f} s (runs {sum(td.seconds.values()):.2f} s in workers), ratio {ratios[-1]:.2f}, "
+                  f"overhead {batch_over[-1]:.1f} ms/run (batch), {noop_over[-1]:.1f} ms/run (no-op tasks), "
+                  f"checks {prep[-1] * 1e3:.0f} ms; load average {loads[-1][0]:.1f} -> {loads[-1][1]:.1f}",
+                  flush=True)
     finally:
         client.close()
         cluster.close()
@@ -92,9 +110,9 @@ def main() -> None:
     print(f"serial   median {med(serial):.2f} s  ({min(serial):.2f}-{max(serial):.2f})")
     print(f"cluster  median {med(dask):.2f} s  ({min(dask):.2f}-{max(dask):.2f})")
     print(f"throughput ratio median {med(ratios):.2f} ({min(ratios):.2f}-{max(ratios):.2f}); goal >= 1.8")
-    print(f"overhead per run median {med(overheads) * 1e3:.1f} ms ({min(overheads) * 1e3:.1f}-"
-          f"{max(overheads) * 1e3:.1f}); goal <= 20 ms")
-    print(f"load average: {os.getloadavg()}")
+    print(f"overhead per run, batch: median {med(batch_over):.1f} ms ({min(batch_over):.1f}-{max(batch_over):.1f}); "
+          f"no-op tasks: median {med(noop_over):.1f} ms ({min(noop_over):.1f}-{max(noop_over):.1f}); goal <= 20 ms")
+    print(f"the batch's checks before any run (36 cases built and hashed, on the client): median {med(prep) * 1e3:.0f} ms")
 
 
 if __name__ == "__main__":

@@ -13,6 +13,11 @@ runs; :func:`run` then runs them on a Dask cluster:
   without Dask;
 * the base case and the files it reads (vessel tables, QTFs, hawser
   curves, databases, meshes) are loaded once and scattered to the workers;
+* a database the case computes (``[analysis.bem]``) is solved once per
+  group of runs whose solver inputs are the same (the solver's cache key:
+  mesh, water, frequencies, headings, masses, settings), on one worker, and
+  handed to every run of the group instead of each run solving it; a run
+  that varies one of those inputs is in a group of its own;
 * each run writes its own output folder ``OUT/NAME`` atomically, with a
   ``.moorsim-complete`` marker written last; a rerun skips runs whose folder
   is complete for the same case (resumable), and a failed run's error goes
@@ -82,6 +87,8 @@ class BatchTable:
     csv_path: Path
     parquet_path: Path | None = None
     skipped: list[str] = field(default_factory=list)
+    #: Each run's wall time in its worker (s; 0 for a run reused).
+    seconds: dict[str, float] = field(default_factory=dict)
 
     def to_pandas(self):
         """The table as a ``pandas.DataFrame`` (needs pandas)."""
@@ -121,8 +128,27 @@ def load(batch_or_path: str | os.PathLike | Mapping[str, Any] | Batch, base_dir:
     )
 
 
-def _prepare(batch: Batch) -> tuple[Case, list[tuple[BatchRun, str]]]:
-    """The base case with its input files loaded, and each run's case hash:
+@dataclass(frozen=True)
+class _Checked:
+    """A run checked before anything runs: its case, the case's hash and the
+    keys of the databases its solvers compute (empty: none, or keys that
+    could not be made -- the run then reports its own error)."""
+
+    run: BatchRun
+    case: Case
+    hash: str
+    database_keys: tuple[str, ...]
+
+
+def _database_keys(case: Case) -> tuple[str, ...]:
+    try:
+        return tuple(case.database_keys())
+    except _moorsim.Error:
+        return ()
+
+
+def _prepare(batch: Batch) -> tuple[Case, list[_Checked]]:
+    """The base case with its input files loaded, and each run checked:
     every run's case is built here, so a bad key or value is refused before
     anything runs."""
     case = Case.from_path(os.fspath(batch.case_path))
@@ -135,7 +161,7 @@ def _prepare(batch: Batch) -> tuple[Case, list[tuple[BatchRun, str]]]:
             run_case = case.with_overrides(overrides_json(r.overrides))
         except _moorsim.Error as e:
             raise _moorsim.Error(f"batch run `{r.name}`: {e}") from None
-        checked.append((r, run_case.hash()))
+        checked.append(_Checked(r, run_case, run_case.hash(), _database_keys(run_case)))
     return case, checked
 
 
@@ -169,19 +195,41 @@ def _complete(run_dir: Path, case_hash: str) -> bool:
         return False
 
 
-def _run_one(case: Case, name: str, overrides: str, run_dir: str) -> dict[str, Any]:
-    """Run one case of a batch (on a worker). Never raises: a failure is
-    returned as the row's error."""
+def _run_one(case: Case, name: str, overrides: str, run_dir: str, databases: Any = None) -> dict[str, Any]:
+    """Run one case of a batch (on a worker), taking the shared `databases`
+    (a ``Databases`` or None). Never raises: a failure is returned as the
+    row's error."""
     os.environ.setdefault("RAYON_NUM_THREADS", "1")
     started = time.perf_counter()
     try:
-        summary_json, _, _ = case.with_overrides(overrides).run(run_dir, False)
+        summary_json, _, _ = case.with_overrides(overrides).run(run_dir, False, databases)
         result = {"status": "done", "error": "", "headline": headline_row(json.loads(summary_json))}
     except Exception as e:  # noqa: BLE001 -- the batch goes on; the error is in the row
         result = {"status": "failed", "error": f"{type(e).__name__}: {e}" if not isinstance(e, _moorsim.Error) else str(e), "headline": {}}
     result["name"] = name
     result["seconds"] = time.perf_counter() - started
     return result
+
+
+def _solve_shared(case: Case) -> Any:
+    """The databases `case` computes, solved once (a ``Databases``), or None
+    when solving fails: each run of the group then solves and reports the
+    error in its own row."""
+    os.environ.setdefault("RAYON_NUM_THREADS", "1")
+    try:
+        return case.solve_databases()
+    except _moorsim.Error:
+        return None
+
+
+def _shared_groups(todo: Sequence[_Checked]) -> dict[tuple[str, ...], Case]:
+    """The runs to do grouped by their database keys: one run's case per
+    group that computes a database (its keys -> that case)."""
+    groups: dict[tuple[str, ...], Case] = {}
+    for c in todo:
+        if c.database_keys:
+            groups.setdefault(c.database_keys, c.case)
+    return groups
 
 
 def _reuse(name: str, run_dir: Path) -> dict[str, Any]:
@@ -274,11 +322,11 @@ def run(
     base_case, checked = _prepare(batch)
     out_dir = Path(out) if out is not None else _default_out(batch)
     todo, reused = [], {}
-    for r, h in checked:
-        if _complete(out_dir / r.name, h):
-            reused[r.name] = _reuse(r.name, out_dir / r.name)
+    for c in checked:
+        if _complete(out_dir / c.run.name, c.hash):
+            reused[c.run.name] = _reuse(c.run.name, out_dir / c.run.name)
         else:
-            todo.append(r)
+            todo.append(c)
     client = cluster = None
     if todo and scheduler != "serial":
         client, cluster = _connect(scheduler, workers, timeout_s)
@@ -287,8 +335,13 @@ def run(
     results = dict(reused)
     try:
         if client is None:
-            for r in todo:
-                res = _run_one(base_case, r.name, overrides_json(r.overrides), os.fspath(out_dir / r.name))
+            shared = {keys: _solve_shared(case) for keys, case in _shared_groups(todo).items()}
+            for c in todo:
+                r = c.run
+                res = _run_one(
+                    base_case, r.name, overrides_json(r.overrides), os.fspath(out_dir / r.name),
+                    shared.get(c.database_keys),
+                )
                 results[r.name] = res
                 bar.advance(r.name, res["status"])
         else:
@@ -301,16 +354,23 @@ def run(
     return _write_table(batch, results, out_dir, sorted(reused))
 
 
-def _run_on(client, base_case: Case, todo: Sequence[BatchRun], out_dir: Path, bar: _Progress) -> dict[str, dict]:
+def _run_on(client, base_case: Case, todo: Sequence[_Checked], out_dir: Path, bar: _Progress) -> dict[str, dict]:
+    """Run on the cluster: the base case scattered to every worker, each
+    shared database solved by one task whose result the runs of its group
+    take (Dask copies it to a worker once, when a run there first needs it)."""
     from distributed import as_completed
 
     shared = client.scatter(base_case, broadcast=True)
+    solved = {
+        keys: client.submit(_solve_shared, case, key=f"moorsim-shared-{i}-{keys[0]}", pure=False)
+        for i, (keys, case) in enumerate(_shared_groups(todo).items())
+    }
     futures = [
         client.submit(
-            _run_one, shared, r.name, overrides_json(r.overrides), os.fspath(out_dir / r.name),
-            key=f"moorsim-run-{i}-{r.name}", pure=False,
+            _run_one, shared, c.run.name, overrides_json(c.run.overrides), os.fspath(out_dir / c.run.name),
+            solved.get(c.database_keys), key=f"moorsim-run-{i}-{c.run.name}", pure=False,
         )
-        for i, r in enumerate(todo)
+        for i, c in enumerate(todo)
     ]
     results = {}
     for future in as_completed(futures):
@@ -342,7 +402,8 @@ def _write_table(batch: Batch, results: Mapping[str, dict], out_dir: Path, skipp
     csv_path = out_dir / "batch.csv"
     _atomic_csv(csv_path, columns, rows)
     parquet_path = _parquet(out_dir / "batch.parquet", columns, rows)
-    return BatchTable(rows, columns, out_dir, csv_path, parquet_path, skipped)
+    seconds = {name: res["seconds"] for name, res in results.items()}
+    return BatchTable(rows, columns, out_dir, csv_path, parquet_path, skipped, seconds)
 
 
 def _atomic_csv(path: Path, columns: list[str], rows: Iterable[dict]) -> None:

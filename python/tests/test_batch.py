@@ -121,3 +121,82 @@ def test_the_command_line_module(batch_file, tmp_path, capsys):
     code = batch.main([str(batch_file), "--scheduler", "serial", "--out", str(tmp_path / "cli")])
     assert code == 0
     assert "8 runs" in capsys.readouterr().err
+
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+def hull_case_text() -> str:
+    """examples/spm-tanker-from-hull.toml made small: a coarse hull mesh
+    (8 x 4 panels on the half), 9 frequencies, 5 headings, no lid, far-field
+    drift only, environment 1 and the equilibrium only (data paths absolute)."""
+    text = (EXAMPLES / "spm-tanker-from-hull.toml").read_text()
+    text = text[: text.index("[[load_case]]")]
+    text = text.replace('"data/', f'"{(EXAMPLES / "data").as_posix()}/')
+    text = text.replace("panels_along = 36, panels_girth = 8", "panels_along = 8, panels_girth = 4")
+    start, end = text.index("omega_rad_s = ["), text.index("limits = true")
+    bem = (
+        "omega_rad_s = [0.05, 0.25, 0.4, 0.55, 0.7, 0.85, 1.0, 1.2, 1.4]\n"
+        "headings_deg = [0.0, 45.0, 90.0, 135.0, 180.0]\n"
+        'drift = ["far_field"]\n'
+    )
+    text = text[:start] + bem + text[end:]
+    text = text.replace("[analysis.stability]\n", "")
+    text = text[: text.index("[analysis.simulate]")]
+    return text + '[[load_case]]\nname = "env1"\n'
+
+
+def test_a_computed_database_is_solved_once_per_group_and_shared(tmp_path):
+    """8 runs of an [analysis.bem] case: 4 wind directions (not an input of
+    the panel method) x 2 hull meshes (an input): 2 groups, 2 solves in the
+    batch, not 8; every run's row (and its bem summary, read from its
+    folder) is what the run gives alone, solving its own database."""
+    case = tmp_path / "hull.toml"
+    case.write_text(hull_case_text())
+    desc = {
+        "case": str(case),
+        "vary": {"environment.wind.direction_deg": [180.0, 200.0, 225.0, 250.0], "body.mesh.panels_along": [8, 10]},
+    }
+    b = batch.load(desc)
+    assert len(b.runs) == 8
+    before = moorsim._moorsim.bem_solve_count()
+    t = batch.run(b, scheduler="serial", out=tmp_path / "out", progress=False)
+    assert moorsim._moorsim.bem_solve_count() - before == 2
+    assert [r["status"] for r in t.rows] == ["done"] * 8, t.failed
+    before = moorsim._moorsim.bem_solve_count()
+    alone = {}
+    for r in b.runs:
+        res = moorsim.run_case(case, overrides=dict(r.overrides), out=tmp_path / "alone" / r.name, tables=False)
+        alone[r.name] = res
+    assert moorsim._moorsim.bem_solve_count() - before == 8  # alone, each run solves
+    for row in t.rows:
+        name = row["run"]
+        for col, value in alone[name].headline().items():
+            assert row[col] == value, (name, col)
+        shared_summary = json.loads((t.out / name / "summary.json").read_text())
+        assert shared_summary == alone[name].summary, name
+        assert (t.out / name / "env1" / "hydrodb.json").read_text() == (
+            tmp_path / "alone" / name / "env1" / "hydrodb.json"
+        ).read_text()
+
+
+def test_shared_databases_pickle_and_keys_follow_the_solver_inputs(tmp_path):
+    import pickle
+
+    case = moorsim.Case.from_toml(hull_case_text(), str(tmp_path))
+    keys = case.database_keys()
+    assert len(keys) == 1 and len(keys[0]) == 32
+    wind = case.with_overrides(json.dumps([["environment.wind.direction_deg", 200.0]]))
+    depth = case.with_overrides(json.dumps([["environment.water_depth_m", 90.0]]))
+    assert wind.database_keys() == keys
+    assert depth.database_keys() != keys
+    dbs = case.solve_databases()
+    assert dbs.keys() == keys
+    back = pickle.loads(pickle.dumps(dbs))
+    assert back.keys() == keys
+    before = moorsim._moorsim.bem_solve_count()
+    # a database whose key does not match is not taken: the run solves
+    depth.run(None, False, back)
+    assert moorsim._moorsim.bem_solve_count() - before == 1
+    wind.run(None, False, back)
+    assert moorsim._moorsim.bem_solve_count() - before == 1

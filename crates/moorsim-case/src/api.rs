@@ -33,6 +33,9 @@ pub struct RunOptions {
     pub protect: Vec<PathBuf>,
     /// Read every CSV table back into [`CaseResults::tables`].
     pub read_tables: bool,
+    /// Databases solved before the run (a batch's shared inputs): a solver
+    /// whose inputs match one takes it instead of solving again.
+    pub databases: crate::SharedDatabases,
 }
 
 /// One CSV table a run wrote: its path in the output folder without
@@ -237,7 +240,7 @@ pub fn run_case(case: &Case, options: &RunOptions) -> Result<CaseResults> {
         "case_hash": case.case_hash()?,
         "moorsim_version": env!("CARGO_PKG_VERSION"),
     });
-    let ran = crate::run::run_case_marked(case, &out, &protect, &complete);
+    let ran = crate::run::run_case_marked(case, &out, &protect, &complete, &options.databases);
     let result = ran.and_then(|summary| {
         let tables = if options.read_tables {
             read_tables(&out)?

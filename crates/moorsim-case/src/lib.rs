@@ -39,8 +39,10 @@ mod plot;
 mod progress;
 mod resources;
 mod run;
+mod shared;
 
 pub use api::{COMPLETE_FILE, CaseResults, CaseState, RunOptions, Table, run_case, toml_from_json};
 pub use batch::{Batch, BatchRun, SEED_KEY, headline_row};
 pub use case::{Case, FileSource};
 pub use run::{list_examples, print_example, run};
+pub use shared::{SharedDatabases, bem_solve_count};

@@ -65,6 +65,7 @@ pub fn run(
         out_dir: Some(out_path.clone()),
         protect: case_file.into_iter().collect(),
         read_tables: false,
+        databases: crate::SharedDatabases::default(),
     };
     let summary = crate::api::run_case(&case, &options)?.summary;
     let n = summary["load_cases"].as_array().map_or(0, Vec::len);
@@ -78,12 +79,14 @@ pub fn run(
 
 /// Run every analysis of every load case; write the outputs atomically.
 /// `protect` lists files the output folder must not hold (the case file);
-/// `complete` is written last, as `api::COMPLETE_FILE`.
+/// `complete` is written last, as `api::COMPLETE_FILE`; `databases` are
+/// taken by the solvers whose inputs match instead of solving again.
 pub(crate) fn run_case_marked(
     case: &Case,
     out_path: &Path,
     protect: &[&Path],
     complete: &Value,
+    databases: &crate::SharedDatabases,
 ) -> Result<Value> {
     let jobs: Vec<_> = case
         .load_cases
@@ -110,6 +113,7 @@ pub(crate) fn run_case_marked(
         .collect();
     let mut timings: Vec<(String, Map<String, Value>)> = load_cases.clone();
     let mut session = analyses::Session::new(cache::dir_for(out_path));
+    session.shared = databases.clone();
     for (lc, analysis) in jobs {
         progress.message(format!("{} / {}", lc.name, analysis.name()));
         let dir = out.subdir(&lc.name)?;

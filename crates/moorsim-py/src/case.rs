@@ -11,7 +11,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyTuple};
 
 use crate::error::Error;
-use moorsim_case::{Batch, Case, CaseState, RunOptions, headline_row, toml_from_json};
+use moorsim_case::{Batch, Case, CaseState, RunOptions, SharedDatabases, headline_row, toml_from_json};
 
 /// An error of the case library as `moorsim.Error` (its whole located chain).
 fn py_err(e: anyhow::Error) -> PyErr {
@@ -117,14 +117,37 @@ impl PyCase {
         py.detach(|| self.inner.case_hash()).py_err()
     }
 
-    /// Run it: `out` the output folder (None: a temporary one); returns
-    /// (summary JSON, tables, output folder).
-    #[pyo3(signature = (out = None, tables = true))]
-    fn run<'py>(&self, py: Python<'py>, out: Option<PathBuf>, tables: bool) -> PyResult<RunTuple<'py>> {
+    /// The keys of the databases this case's solvers compute
+    /// (`[analysis.bem]`; empty when none): runs with equal keys can share
+    /// one solve.
+    fn database_keys(&self, py: Python<'_>) -> PyResult<Vec<String>> {
+        py.detach(|| SharedDatabases::keys_of(&self.inner)).py_err()
+    }
+
+    /// Solve the databases this case's solvers compute, once, without
+    /// writing files: to hand to `run(databases=…)` of runs with the same keys.
+    fn solve_databases(&self, py: Python<'_>) -> PyResult<PyDatabases> {
+        py.detach(|| SharedDatabases::solve(&self.inner))
+            .py_err()
+            .map(|inner| PyDatabases { inner })
+    }
+
+    /// Run it: `out` the output folder (None: a temporary one); `databases`
+    /// solved before (`solve_databases`) are taken by the solvers whose
+    /// inputs match; returns (summary JSON, tables, output folder).
+    #[pyo3(signature = (out = None, tables = true, databases = None))]
+    fn run<'py>(
+        &self,
+        py: Python<'py>,
+        out: Option<PathBuf>,
+        tables: bool,
+        databases: Option<&PyDatabases>,
+    ) -> PyResult<RunTuple<'py>> {
         let options = RunOptions {
             out_dir: out,
             protect: Vec::new(),
             read_tables: tables,
+            databases: databases.map(|d| d.inner.clone()).unwrap_or_default(),
         };
         let results = py
             .detach(|| moorsim_case::run_case(&self.inner, &options))
@@ -208,6 +231,48 @@ impl PyCase {
         };
         py.detach(|| Case::from_state(state)).py_err().map(Self::wrap)
     }
+}
+
+/// Hydrodynamic databases solved once for the runs of a batch
+/// (moorsim-case's `SharedDatabases`), by their solver's cache key.
+/// Pickles as JSON text.
+#[pyclass(module = "moorsim._moorsim", name = "Databases", frozen)]
+pub(crate) struct PyDatabases {
+    inner: SharedDatabases,
+}
+
+#[pymethods]
+impl PyDatabases {
+    /// The solver cache keys held.
+    fn keys(&self) -> Vec<String> {
+        self.inner.keys()
+    }
+
+    fn __len__(&self) -> usize {
+        self.inner.len()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("Databases({:?})", self.inner.keys())
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let text = slf.get().inner.to_json().py_err()?;
+        Ok((slf.get_type().getattr("_from_json")?, (text,)))
+    }
+
+    #[staticmethod]
+    fn _from_json(py: Python<'_>, text: &str) -> PyResult<Self> {
+        py.detach(|| SharedDatabases::from_json(text))
+            .py_err()
+            .map(|inner| PyDatabases { inner })
+    }
+}
+
+/// The number of panel-method solves made in this process so far.
+#[pyfunction]
+pub(crate) fn bem_solve_count() -> u64 {
+    moorsim_case::bem_solve_count()
 }
 
 /// (case path, load cases or None, [(run name, overrides JSON)]).

@@ -4,6 +4,7 @@
 //! tables and plots. Summary keys: issue 4 §3 (`docs/theory/bem.md`).
 
 use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use anyhow::{Result, bail};
 use serde_json::{Map, Value, json};
@@ -23,6 +24,7 @@ use crate::case::{Case, LoadCase};
 use crate::output::{write_columns, write_json};
 use crate::plot::{LinePlot, Series};
 use crate::resources;
+use crate::shared::SharedDatabases;
 
 const DOF: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
 
@@ -265,10 +267,45 @@ fn cache_key(p: &Prepared) -> cache::Key {
     k.finish()
 }
 
-/// Run `[analysis.bem]` of one load case (or take its result from the cache
-/// in `cache_dir`), write its files into `dir`; returns its `summary.json`
-/// object and the database.
-pub fn run(case: &Case, lc: &LoadCase, dir: &Path, cache_dir: Option<&Path>) -> Result<(Value, HydroDb)> {
+/// How many times this process has solved a panel-method problem (the
+/// batch test counts that a shared database is solved once).
+static SOLVES: AtomicU64 = AtomicU64::new(0);
+
+/// The number of panel-method solves in this process so far.
+pub(crate) fn solve_count() -> u64 {
+    SOLVES.load(Ordering::Relaxed)
+}
+
+/// The cache key of the database `[analysis.bem]` of `lc` computes (None
+/// when the load case has no such table): what a batch groups runs by.
+pub(crate) fn database_key(case: &Case, lc: &LoadCase) -> Result<Option<cache::Key>> {
+    match lc.spec.analysis.bem.as_ref() {
+        Some(spec) => Ok(Some(cache_key(&prepare(case, lc, spec)?))),
+        None => Ok(None),
+    }
+}
+
+/// Solve `[analysis.bem]` of `lc` without writing files: its cache key and
+/// cache payload (None when the load case has no such table).
+pub(crate) fn solve_payload(case: &Case, lc: &LoadCase) -> Result<Option<(cache::Key, String)>> {
+    let Some(spec) = lc.spec.analysis.bem.as_ref() else {
+        return Ok(None);
+    };
+    let prepared = prepare(case, lc, spec)?;
+    let (summary, db) = compute(case, lc, &prepared)?;
+    Ok(Some((cache_key(&prepared), to_payload(&summary, &db)?)))
+}
+
+/// Run `[analysis.bem]` of one load case (or take its result from `shared`,
+/// then from the cache in `cache_dir`), write its files into `dir`; returns
+/// its `summary.json` object and the database.
+pub fn run(
+    case: &Case,
+    lc: &LoadCase,
+    dir: &Path,
+    cache_dir: Option<&Path>,
+    shared: &SharedDatabases,
+) -> Result<(Value, HydroDb)> {
     let spec = lc
         .spec
         .analysis
@@ -278,7 +315,9 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, cache_dir: Option<&Path>) -> 
     let key = "analysis.bem";
     let prepared = prepare(case, lc, spec)?;
     let cache_key = cache_key(&prepared);
-    let cached = match cache_dir {
+    // A shared database was read back from its payload like a cache hit.
+    let from_shared = shared.payload(&cache_key).and_then(|p| from_payload(p).ok());
+    let cached = from_shared.or_else(|| match cache_dir {
         Some(d) => match cache::load(d, &cache_key) {
             cache::Lookup::Hit(payload) => match from_payload(&payload) {
                 Ok(found) => {
@@ -306,7 +345,7 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, cache_dir: Option<&Path>) -> 
             cache::Lookup::Miss => None,
         },
         None => None,
-    };
+    });
     let (summary, mut db) = match cached {
         Some(found) => found,
         None => {
@@ -354,6 +393,7 @@ fn from_payload(payload: &str) -> Result<(Value, HydroDb)> {
 /// Solve the prepared panel-method problem: its summary object and database.
 fn compute(case: &Case, lc: &LoadCase, p: &Prepared) -> Result<(Value, HydroDb)> {
     let key = "analysis.bem";
+    SOLVES.fetch_add(1, Ordering::Relaxed);
     let (omega, headings) = (&p.aspec.omega_rad_s, &p.aspec.headings_deg);
     let body = at(case, lc, "body.mesh", BemBody::new(&p.mesh, p.lid.as_ref()))?;
     let result = at(

@@ -20,6 +20,11 @@ use serde_json::Value;
 
 use crate::case::schema::AnalysisTables;
 use crate::case::{Case, LoadCase};
+use crate::shared::SharedDatabases;
+
+pub(crate) use bem::{
+    database_key as bem_database_key, solve_count as bem_solve_count, solve_payload as bem_solve_payload,
+};
 
 /// One kind of analysis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -85,6 +90,8 @@ pub struct Session {
     pub cache_dir: Option<PathBuf>,
     /// Load case name → the database its `[analysis.bem]` computed.
     databases: HashMap<String, HydroDb>,
+    /// Databases solved before the run (a batch's), taken instead of solving.
+    pub shared: SharedDatabases,
 }
 
 impl Session {
@@ -92,6 +99,7 @@ impl Session {
         Session {
             cache_dir,
             databases: HashMap::new(),
+            shared: SharedDatabases::default(),
         }
     }
 
@@ -153,7 +161,13 @@ pub fn run(
         AnalysisKind::Simulate => spm::simulate(case, load_case, dir, computed),
         AnalysisKind::StabilityMap => spm::stability_map(case, load_case, dir, computed),
         AnalysisKind::Bem => {
-            let (summary, db) = bem::run(case, load_case, dir, session.cache_dir.as_deref())?;
+            let (summary, db) = bem::run(
+                case,
+                load_case,
+                dir,
+                session.cache_dir.as_deref(),
+                &session.shared,
+            )?;
             session.databases.insert(load_case.name.clone(), db);
             Ok(summary)
         }

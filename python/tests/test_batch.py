@@ -146,29 +146,31 @@ def hull_case_text() -> str:
     return text + '[[load_case]]\nname = "env1"\n'
 
 
-def test_a_computed_database_is_solved_once_per_group_and_shared(tmp_path):
-    """8 runs of an [analysis.bem] case: 4 wind directions (not an input of
-    the panel method) x 2 hull meshes (an input): 2 groups, 2 solves in the
-    batch, not 8; every run's row (and its bem summary, read from its
-    folder) is what the run gives alone, solving its own database."""
+def test_a_computed_database_is_solved_once_and_shared(tmp_path):
+    """4 runs of an [analysis.bem] case varying the wind direction (not an
+    input of the panel method): 1 solve in the batch, not 4; every run's row,
+    summary and hydrodb.json are what the run gives alone, solving its own
+    database. (Runs varying an input are in groups of their own: the keys
+    test below.) 9.7 s in the dev build at load average ~12 on 2 cores (the
+    machine shared), most of it the 4 runs alone."""
     case = tmp_path / "hull.toml"
     case.write_text(hull_case_text())
     desc = {
         "case": str(case),
-        "vary": {"environment.wind.direction_deg": [180.0, 200.0, 225.0, 250.0], "body.mesh.panels_along": [8, 10]},
+        "vary": {"environment.wind.direction_deg": [180.0, 200.0, 225.0, 250.0]},
     }
     b = batch.load(desc)
-    assert len(b.runs) == 8
+    assert len(b.runs) == 4
     before = moorsim._moorsim.bem_solve_count()
     t = batch.run(b, scheduler="serial", out=tmp_path / "out", progress=False)
-    assert moorsim._moorsim.bem_solve_count() - before == 2
-    assert [r["status"] for r in t.rows] == ["done"] * 8, t.failed
+    assert moorsim._moorsim.bem_solve_count() - before == 1
+    assert [r["status"] for r in t.rows] == ["done"] * 4, t.failed
     before = moorsim._moorsim.bem_solve_count()
     alone = {}
     for r in b.runs:
         res = moorsim.run_case(case, overrides=dict(r.overrides), out=tmp_path / "alone" / r.name, tables=False)
         alone[r.name] = res
-    assert moorsim._moorsim.bem_solve_count() - before == 8  # alone, each run solves
+    assert moorsim._moorsim.bem_solve_count() - before == 4  # alone, each run solves
     for row in t.rows:
         name = row["run"]
         for col, value in alone[name].headline().items():

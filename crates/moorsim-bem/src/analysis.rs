@@ -85,6 +85,9 @@ pub struct FrequencyResult {
     /// What the caller should know about this frequency's accuracy (e.g. a
     /// mesh too coarse for the drift, [`drift::MeshResolution`]).
     pub warnings: Vec<String>,
+    /// How each parity's boundary-integral system was solved: block GMRES and
+    /// its iteration count, or the dense LU ([`crate::solver::solve_logged`]).
+    pub solver_log: Vec<crate::solver::ParitySolve>,
 }
 
 /// Angles at which Kochin functions are sampled (uniform, 2π periodic).
@@ -363,7 +366,7 @@ pub fn solve_frequency_with_field(
     }
     // the potential formulation forms S·V_n during the assembly
     let inf = crate::solver::assemble_with_rhs(body, fs, &settings, Some(&rhs))?;
-    let sol = solve(body, &inf, &rhs)?;
+    let (sol, solver_log) = crate::solver::solve_logged(body, &inf, &rhs)?;
     // radiation coefficients
     let mut a = [[0.0; 6]; 6];
     let mut bmat = [[0.0; 6]; 6];
@@ -615,6 +618,7 @@ pub fn solve_frequency_with_field(
             .flatten()
             .into_iter()
             .collect(),
+        solver_log,
     };
     Ok(SolvedFrequency {
         result,

@@ -14,8 +14,11 @@
 //! copy of N² entries for the LU, or the GMRES basis of 60·N per problem).
 //! The remaining vectors (right-hand sides, solutions, Kochin operators of
 //! 256 angles) are O(N·P) and counted too. Work: P·N·(P·N) Green-function
-//! pairs (half of them by reciprocity without symmetry), (8/3)N³ real
-//! floating-point operations per parity for an LU.
+//! pairs (the one-point pairs, most of a large mesh, evaluated once for both
+//! (i, j) and (j, i) by reciprocity, with or without symmetry planes), (8/3)N³
+//! real floating-point operations per parity for an LU, or per GMRES
+//! iteration one N × N by N × (6 + headings) product per parity
+//! ([`crate::solver::ParitySolve`] logs the iterations).
 
 use moorsim_core::{Error, Result};
 

@@ -103,7 +103,50 @@ struct Cycle {
 /// Solve A X = B by GMRES(`restart`) for all columns of `b`, to relative
 /// residual `tol`, with at most `max_iterations` matrix × block products.
 pub fn gmres_block(a: &Mat<C>, b: &Mat<C>, tol: f64, restart: usize, max_iterations: usize) -> GmresResult {
-    let n = a.nrows();
+    gmres_with(|v| par_matmul(a, v), b, tol, restart, max_iterations)
+}
+
+/// [`gmres_block`] on D A X = D B with D = diag(`row_sign`), entries ±1 (the
+/// same X, the same residual norms): the source formulation with a lid has
+/// the jump +½ on body rows and −½ on lid rows, A = ½J + K (K compact), whose
+/// spectrum clusters at +½ and −½; D = J turns it into ½I + JK, one cluster at
+/// ½ (a second-kind operator), which GMRES resolves in fewer products.
+pub fn gmres_block_row_signed(
+    a: &Mat<C>,
+    b: &Mat<C>,
+    row_sign: &[f64],
+    tol: f64,
+    restart: usize,
+    max_iterations: usize,
+) -> GmresResult {
+    let signed = |mut m: Mat<C>| {
+        for k in 0..m.ncols() {
+            for (i, s) in row_sign.iter().enumerate().take(m.nrows()) {
+                if *s < 0.0 {
+                    m[(i, k)] = -m[(i, k)];
+                }
+            }
+        }
+        m
+    };
+    gmres_with(
+        |v| signed(par_matmul(a, v)),
+        &signed(b.clone()),
+        tol,
+        restart,
+        max_iterations,
+    )
+}
+
+/// Block GMRES with the operator `apply` (V ↦ A V).
+fn gmres_with(
+    apply: impl Fn(&Mat<C>) -> Mat<C>,
+    b: &Mat<C>,
+    tol: f64,
+    restart: usize,
+    max_iterations: usize,
+) -> GmresResult {
+    let n = b.nrows();
     let nr = b.ncols();
     let mut x = Mat::<C>::zeros(n, nr);
     let bnorm: Vec<f64> = (0..nr)
@@ -114,11 +157,7 @@ pub fn gmres_block(a: &Mat<C>, b: &Mat<C>, tol: f64, restart: usize, max_iterati
     let mut first = true;
     loop {
         // residuals r = b − A x (one block product; none for the initial x = 0)
-        let ax = if first {
-            Mat::<C>::zeros(n, nr)
-        } else {
-            par_matmul(a, &x)
-        };
+        let ax = if first { Mat::<C>::zeros(n, nr) } else { apply(&x) };
         first = false;
         let mut cycles: Vec<Cycle> = (0..nr)
             .map(|k| {
@@ -160,7 +199,7 @@ pub fn gmres_block(a: &Mat<C>, b: &Mat<C>, tol: f64, restart: usize, max_iterati
                 let cy = &cycles[active[c]];
                 cy.basis[cy.basis.len() - 1][i]
             });
-            let w_all = par_matmul(a, &v);
+            let w_all = apply(&v);
             iterations += 1;
             for (c, &k) in active.iter().enumerate() {
                 let cy = &mut cycles[k];

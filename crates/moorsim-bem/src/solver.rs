@@ -135,8 +135,9 @@ pub struct SolverSettings {
     pub panel_averaged_potential: bool,
     /// The boundary integral equation solved ([`Formulation`]).
     pub formulation: Formulation,
-    /// Without symmetry planes, evaluate the pairs that use the one-point rule
-    /// both ways once (G(x_i; c_j) = G(x_j; c_i)); off only to check it.
+    /// Evaluate the pairs that use the one-point rule both ways once
+    /// (G(x_i; c_j) = G(x_j; c_i); with symmetry planes per image,
+    /// G(x_i; R c_j) = G(x_j; R c_i)); off only to check it.
     pub reciprocity: bool,
     /// Near-field drift: the velocity-squared and motion × pressure-gradient
     /// terms at the 2×2 Gauss points of each panel ([`velocity_at_gauss_points`];
@@ -649,12 +650,17 @@ fn entries(
 /// Assemble the influence matrices of `body` for the free-surface condition `fs`.
 ///
 /// The matrices are filled in place by parallel tasks that write disjoint
-/// elements: one task per source column with symmetry planes; without them,
-/// one task per pair of 64 × 64 tiles (I, J), I ≤ J, in which pairs that use the
-/// one-point rule both ways ([`one_point_both_ways`]) are evaluated once
-/// (reciprocity): G(x_i; c_e) gives the entry (i, e) and, from the source-point
-/// gradient, the transposed entry (e, i), G(x_e; c_i) = G(x_i; c_e),
-/// ∇_x G(x_e; c_i) = ∇_ξ G(x_i; ξ)|c_e, scaled by the area ratio A_i/A_e.
+/// elements: one task per pair of 64 × 64 tiles (I, J), I ≤ J, in which pairs
+/// that use the one-point rule both ways ([`one_point_both_ways`]) are
+/// evaluated once (reciprocity): G(x_i; c_e) gives the entry (i, e) and, from
+/// the source-point gradient, the transposed entry (e, i), G(x_e; c_i) =
+/// G(x_i; c_e), ∇_x G(x_e; c_i) = ∇_ξ G(x_i; ξ)|c_e, scaled by the area ratio
+/// A_i/A_e; with symmetry planes the same per image R (a reflection in a
+/// vertical plane): G(x_e; R c_i) = G(x_i; R c_e), ∇_x G(x_e; R c_i) =
+/// R ∇_ξ G(x_i; ξ)|R c_e, when every image of the pair uses the one-point rule.
+/// The potential formulation with the S·V_n products fused into the assembly
+/// and symmetry planes (or `reciprocity` off) uses one task per block of
+/// source columns instead.
 pub fn assemble(body: &BemBody, fs: FreeSurface, settings: &SolverSettings) -> Result<Influence> {
     assemble_with_rhs(body, fs, settings, None)
 }
@@ -676,7 +682,10 @@ pub fn assemble_with_rhs(
     let want_grad = settings.velocities && !potential_formulation;
     let table = finite_depth_table(fs);
     let table = table.as_ref();
-    let reciprocity = nimg == 1 && settings.reciprocity;
+    // reciprocity: without symmetry planes always; with them in the source
+    // formulation and wherever S is stored (the fused S·V_n products of the tiled
+    // path are formed for one parity only)
+    let reciprocity = settings.reciprocity && (nimg == 1 || rhs.filter(|_| potential_formulation).is_none());
     let gauss: Vec<[([f64; 3], f64); 4]> = body.elements.iter().map(|e| gauss_points_2x2(&e.flat)).collect();
     let mut fused_products: Vec<Mat<C>> = Vec::new();
     let nmat = if want_grad { 5 } else { 2 };
@@ -752,6 +761,71 @@ pub fn assemble_with_rhs(
             }
         }
         acc
+    };
+    // With symmetry planes, the pair (collocation i, source e) and its transpose
+    // (e, i) for every image m at once when all its images use the one-point
+    // rule both ways: a reflection R_m is an isometry that keeps z, so
+    // G(x_e; R_m c_i) = G(R_m x_e; c_i) = G(x_i; R_m c_e) (G symmetric), and
+    // ∇_x G(x_e; R_m c_i) = R_m ∇_ξ G(x_i; ξ)|_{R_m c_e}, ∇_ξ likewise with ∇_x:
+    // one kernel evaluation per image gives both entries of every parity.
+    let images_both_ways = |i: usize, e: usize| -> Option<([[C; 5]; 4], [[C; 5]; 4])> {
+        let pi = &body.elements[i].flat;
+        let pe = &body.elements[e].flat;
+        if (0..nimg)
+            .any(|m| !one_point_both_ways(pi, &body.elements[body.full_index(m, e)].flat, fs, settings))
+        {
+            return None;
+        }
+        let (lid_i, lid_e) = (i >= body.n_body, e >= body.n_body);
+        let ratio = pi.area / pe.area;
+        let mut acc = [[ZERO; 5]; 4];
+        let mut acc_t = [[ZERO; 5]; 4];
+        for m in 0..nimg {
+            let j = body.full_index(m, e);
+            let src = &body.elements[j].flat;
+            let kv = kernel(pi.centroid, false, src, &gauss[j], fs, table, settings);
+            let img = body.images[m];
+            let reflect = |v: [C; 3]| [v[0] * (img[0] * ratio), v[1] * (img[1] * ratio), v[2] * ratio];
+            let transposed = KernelValue {
+                rankine: kv.rankine * ratio,
+                wave: kv.wave * ratio,
+                grad_field: reflect(kv.grad_source),
+                grad_source: reflect(kv.grad_field),
+            };
+            let n_src_t = body.elements[body.full_index(m, i)].flat.normal;
+            let (sys, pot, g) = entries(
+                &kv,
+                kv.rankine,
+                pi.normal,
+                src.normal,
+                potential_formulation,
+                lid_i,
+                lid_e,
+            );
+            let (sys_t, pot_t, gt) = entries(
+                &transposed,
+                transposed.rankine,
+                pe.normal,
+                n_src_t,
+                potential_formulation,
+                lid_e,
+                lid_i,
+            );
+            for p in 0..np {
+                let s = body.parity_sign(p, m);
+                acc[p][0] += sys * s;
+                acc[p][1] += pot * s;
+                acc_t[p][0] += sys_t * s;
+                acc_t[p][1] += pot_t * s;
+                if want_grad {
+                    for k in 0..3 {
+                        acc[p][2 + k] += g[k] * s;
+                        acc_t[p][2 + k] += gt[k] * s;
+                    }
+                }
+            }
+        }
+        Some((acc, acc_t))
     };
     // SAFETY of `write`: callers write each element once, from one task.
     let write = |i: usize, e: usize, acc: &[[C; 5]; 4]| {
@@ -829,6 +903,15 @@ pub fn assemble_with_rhs(
                             continue;
                         }
                         let pi = &body.elements[i].flat;
+                        if nimg > 1 {
+                            let (g, h) = match images_both_ways(i, e) {
+                                Some(both) => both,
+                                None => (general(i, e), general(e, i)),
+                            };
+                            write(i, e, &g);
+                            write(e, i, &h);
+                            continue;
+                        }
                         if !one_point_both_ways(pi, src, fs, settings) {
                             let (g, h) = (general(i, e), general(e, i));
                             write(i, e, &g);
@@ -1163,9 +1246,42 @@ fn parity_rhs(body: &BemBody, rhs: &[Vec<C>], p: usize) -> Mat<C> {
     })
 }
 
+/// How one parity's system was solved ([`solve_logged`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParitySolve {
+    /// The parity (0 without symmetry planes).
+    pub parity: usize,
+    /// Unknowns of the parity's system (stored elements).
+    pub unknowns: usize,
+    /// Right-hand sides solved together (one block).
+    pub right_hand_sides: usize,
+    /// Block GMRES: its matrix × block products (`None`: the dense LU, below
+    /// [`SolverSettings::iterative_min_unknowns`] or after GMRES did not converge).
+    pub gmres_iterations: Option<usize>,
+    /// The largest relative residual ‖b − Ax‖/‖b‖ GMRES reached (`None` for the LU).
+    pub gmres_relative_residual: Option<f64>,
+}
+
+/// Relative residual to which block GMRES solves ([`solve`]): far below the
+/// discretisation error; it is also what separates a symmetric (half or
+/// quarter mesh, LU below 512 unknowns) from a full-mesh (GMRES) solve of the
+/// same mesh (≈ 1e-5 of the largest coefficient, tests/finite_depth_symmetry.rs).
+pub const GMRES_RELATIVE_TOLERANCE: f64 = 1e-7;
+
 /// Solve for the right-hand sides `rhs[k][J]` (normal velocity at full body
-/// element J; lid rows are set to 0 internally). One LU per parity.
+/// element J; lid rows are set to 0 internally). One LU or one block GMRES
+/// per parity ([`solve_logged`], which also says which and how many iterations).
 pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSolution> {
+    solve_logged(body, inf, rhs).map(|(sol, _)| sol)
+}
+
+/// [`solve`], with how each parity was solved (issue 14 §3: the GMRES
+/// iteration counts).
+pub fn solve_logged(
+    body: &BemBody,
+    inf: &Influence,
+    rhs: &[Vec<C>],
+) -> Result<(FieldSolution, Vec<ParitySolve>)> {
     let potential_formulation = inf.formulation == Formulation::Potential;
     let ne = body.n_elements();
     let nimg = body.images.len();
@@ -1182,6 +1298,7 @@ pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSol
     let mut sigma = vec![vec![ZERO; nf]; nr];
     let mut potential = vec![vec![ZERO; nf]; nr];
     let mut velocity = inf.gradient.as_ref().map(|_| vec![vec![[ZERO; 3]; nf]; nr]);
+    let mut log = Vec::with_capacity(body.n_parities());
     for p in 0..body.n_parities() {
         let b = parity_rhs(body, rhs, p);
         // potential formulation: (½I + D) φ − S_L μ = S V_n on the body and
@@ -1211,8 +1328,34 @@ pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSol
         };
         let x = {
             let it = (ne >= inf.iterative_min_unknowns)
-                .then(|| crate::iterative::gmres_block(&inf.system[p], &b, 1e-7, 60, 300))
+                .then(|| {
+                    // lid rows (jump −½) sign-flipped: one eigenvalue cluster at ½
+                    let sign: Vec<f64> = (0..ne)
+                        .map(|e| {
+                            if e >= body.n_body && !potential_formulation {
+                                -1.0
+                            } else {
+                                1.0
+                            }
+                        })
+                        .collect();
+                    crate::iterative::gmres_block_row_signed(
+                        &inf.system[p],
+                        &b,
+                        &sign,
+                        GMRES_RELATIVE_TOLERANCE,
+                        60,
+                        300,
+                    )
+                })
                 .filter(|r| r.converged);
+            log.push(ParitySolve {
+                parity: p,
+                unknowns: ne,
+                right_hand_sides: nr,
+                gmres_iterations: it.as_ref().map(|r| r.iterations),
+                gmres_relative_residual: it.as_ref().map(|r| r.relative_residual),
+            });
             match it {
                 Some(r) => r.x,
                 None => crate::iterative::faer_sequential(|| inf.system[p].partial_piv_lu().solve(&b)),
@@ -1279,12 +1422,15 @@ pub fn solve(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSol
     } else {
         None
     };
-    Ok(FieldSolution {
-        sigma,
-        dipole,
-        potential,
-        velocity,
-    })
+    Ok((
+        FieldSolution {
+            sigma,
+            dipole,
+            potential,
+            velocity,
+        },
+        log,
+    ))
 }
 
 /// The incident-wave potential φ_I per unit amplitude and its gradient in deep

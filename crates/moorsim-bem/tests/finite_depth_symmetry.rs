@@ -22,6 +22,16 @@ fn solve(
     reciprocity: bool,
     omega: f64,
 ) -> FrequencyResult {
+    let settings = SolverSettings {
+        velocities: false,
+        formulation,
+        reciprocity,
+        ..SolverSettings::default()
+    };
+    solve_with(body, depth, settings, omega)
+}
+
+fn solve_with(body: &BemBody, depth: WaterDepth, settings: SolverSettings, omega: f64) -> FrequencyResult {
     let vol = 2.0 / 3.0 * PI;
     let mut m = [[0.0; 6]; 6];
     let mut c = [[0.0; 6]; 6];
@@ -46,12 +56,7 @@ fn solve(
         far_field_drift: false,
         near_field_drift: false,
         limits: false,
-        settings: SolverSettings {
-            velocities: false,
-            formulation,
-            reciprocity,
-            ..SolverSettings::default()
-        },
+        settings,
     };
     solve_frequency(body, &spec, omega).expect("solve")
 }
@@ -77,11 +82,13 @@ fn difference(a: &FrequencyResult, b: &FrequencyResult) -> f64 {
 /// Hemisphere R = 1 m with a lid in h = 1.5 m (the bed half a radius below
 /// the body, so the depth terms matter), ω = 2 rad/s, waves at 30°: the
 /// quarter mesh with both symmetry planes and the half with one against the
-/// full mesh. They are the same discretisation, but the symmetric path and
-/// the full-mesh path do not agree to round-off — in deep water either: A, B,
-/// X differ by up to 1.6e-5 (source) and 6e-7 (potential) of their largest
-/// entry there (not the reciprocity shortcut: without it the full mesh
-/// changes by 1e-16; the cause is not found yet). Asserted: finite depth
+/// full mesh. They are the same discretisation, but with the default settings
+/// the symmetric path and the full-mesh path do not agree to round-off — in
+/// deep water either: A, B, X differ by up to 1.6e-5 (source) and 6e-7
+/// (potential) of their largest entry there. The cause (issue 14 §4a, next
+/// test): the full mesh is solved by GMRES to a relative residual of 1e-7, the
+/// half and quarter by the LU; with the LU on all three they agree to
+/// round-off. Asserted: finite depth
 /// within 1e-4 and within twice the deep-water difference, i.e. the symmetry
 /// planes are used in finite depth and as exactly as in deep water. The
 /// potential formulation against the source formulation (quarter): the
@@ -159,4 +166,63 @@ fn symmetry_planes_and_potential_formulation_in_finite_depth() {
         potential.added_mass[2][2], source.added_mass[2][2], potential.damping[2][2], source.damping[2][2]
     );
     assert!(d < 0.08, "{d:e}");
+}
+
+/// Issue 14 §4a, the cause of the 1e-5 above: the full mesh (768 hull + lid
+/// panels, ≥ `iterative_min_unknowns` = 512) is solved by block GMRES to a
+/// relative residual of 1e-7 (`solver::GMRES_RELATIVE_TOLERANCE`), the half
+/// and quarter (< 512 unknowns per parity) by the dense LU. With the LU on
+/// every mesh the three agree to round-off: asserted < 1e-10 of the largest
+/// entry (measured ≈ 1e-13; an N ≈ 900 LU loses ≈ log10(N·cond) ≈ 4 digits at most).
+/// Also the reciprocity shortcut with symmetry planes (one kernel evaluation per
+/// image for a pair and its transpose) against the image-by-image assembly:
+/// the same sums in another order, < 1e-12 asserted.
+#[test]
+fn symmetric_and_full_mesh_agree_to_round_off_with_the_lu() {
+    let quarter = common::quarter(&hemisphere(1.0, 16, 6, true).expect("mesh"));
+    let quarter_lid = quarter.waterplane_lid_at(0.35, -1e-3).expect("lid");
+    let port_half = |m: &moorsim_mesh::Mesh| {
+        m.full()
+            .symmetric_part(moorsim_mesh::Symmetry {
+                xz_plane: true,
+                yz_plane: false,
+            })
+            .expect("half")
+    };
+    let bodies = [
+        BemBody::new(&quarter.full(), Some(&quarter_lid.full())).expect("full"),
+        BemBody::new(&port_half(&quarter), Some(&port_half(&quarter_lid))).expect("half"),
+        BemBody::new(&quarter, Some(&quarter_lid)).expect("quarter"),
+    ];
+    assert!(bodies[0].n_elements() >= SolverSettings::default().iterative_min_unknowns);
+    for depth in [WaterDepth::Infinite, WaterDepth::Finite(1.5)] {
+        for formulation in [Formulation::Source, Formulation::Potential] {
+            let lu = SolverSettings {
+                velocities: false,
+                formulation,
+                iterative_min_unknowns: usize::MAX,
+                ..SolverSettings::default()
+            };
+            let r: Vec<FrequencyResult> = bodies.iter().map(|b| solve_with(b, depth, lu, 2.0)).collect();
+            for (name, other) in [("half", &r[1]), ("quarter", &r[2])] {
+                let d = difference(other, &r[0]);
+                println!("{depth:?} {formulation:?}, LU everywhere: {name} against the full mesh {d:.2e}");
+                assert!(d < 1e-10, "{depth:?} {formulation:?} {name}: {d:e}");
+            }
+            for (name, b, with) in [("half", &bodies[1], &r[1]), ("quarter", &bodies[2], &r[2])] {
+                let without = solve_with(
+                    b,
+                    depth,
+                    SolverSettings {
+                        reciprocity: false,
+                        ..lu
+                    },
+                    2.0,
+                );
+                let d = difference(&without, with);
+                println!("{depth:?} {formulation:?}: {name} without the reciprocity shortcut {d:.2e}");
+                assert!(d < 1e-12, "{depth:?} {formulation:?} {name}: {d:e}");
+            }
+        }
+    }
 }

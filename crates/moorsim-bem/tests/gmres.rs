@@ -6,7 +6,7 @@
 use faer::Mat;
 use faer::linalg::solvers::Solve;
 use moorsim_bem::BemBody;
-use moorsim_bem::iterative::gmres_block;
+use moorsim_bem::iterative::{gmres_block, gmres_block_row_signed};
 use moorsim_bem::solver::{FreeSurface, SolverSettings, assemble};
 use moorsim_mesh::generators::hemisphere;
 use num_complex::Complex64 as C;
@@ -55,6 +55,28 @@ fn gmres_matches_lu_on_the_bem_matrix() {
         );
         assert!(err < 1e-7 * scale, "{err} vs {scale}");
         iterations.push(r.iterations);
+        if with_lid {
+            // the lid rows (jump −½) sign-flipped, as `solver::solve` does: the
+            // same solution (issue 14 §3)
+            let sign: Vec<f64> = (0..ne)
+                .map(|i| if i < body.n_body { 1.0 } else { -1.0 })
+                .collect();
+            let s = gmres_block_row_signed(a, &b, &sign, 1e-9, 60, 300);
+            assert!(s.converged, "signed: residual {}", s.relative_residual);
+            let mut err_s: f64 = 0.0;
+            for k in 0..6 {
+                for i in 0..ne {
+                    err_s = err_s.max((x[(i, k)] - s.x[(i, k)]).norm());
+                }
+            }
+            println!(
+                "{ne} unknowns with the lid rows sign-flipped: {} block products (unsigned {}), max |σ − σ_LU| / max |σ| = {:.2e}",
+                s.iterations,
+                r.iterations,
+                err_s / scale
+            );
+            assert!(err_s < 1e-7 * scale, "{err_s} vs {scale}");
+        }
     }
     // 256 → 1024 unknowns: the count stays within a few products
     assert!(iterations[1] <= iterations[0] + 5, "{iterations:?}");

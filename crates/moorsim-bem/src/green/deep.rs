@@ -35,7 +35,7 @@
 //! part i π e^ζ, so the remaining integrands are not oscillatory. They are
 //! integrated by 8-point Gauss rules on intervals graded geometrically
 //! towards θ = π/2, where the integrand has its (near-)logarithmic singularity
-//! at scale Y/X. For ρ ≥ 20 the asymptotic expansion (Newman 1985 eq. 15)
+//! at scale Y/X. For ρ ≥ 24 the asymptotic expansion (Newman 1985 eq. 15)
 //!
 //! ```text
 //! F₀ ~ −π e^{−Y} Y₀(X) − Σₘ m! Pₘ(Y/ρ)/ρ^{m+1}
@@ -46,7 +46,7 @@
 //! G follow from the identities ∂F₀/∂Y = −1/ρ − F₀ and
 //! ∂F₀/∂X = −X/(ρ(ρ+Y)) − F₁.
 //!
-//! Fast path (what [`wave_part`] uses): for 2 ≤ ρ < 20 a bicubic Hermite
+//! Fast path (what [`wave_part`] uses): for 2 ≤ ρ < 24 a bicubic Hermite
 //! table whose nodes are built by marching the two identities above in Y from
 //! the closed forms at Y = 0; for ρ < 2 the logarithmic part is subtracted,
 //!
@@ -77,8 +77,11 @@ pub struct WavePart {
     pub dg_dv: Complex64,
 }
 
-/// The radius ρ = K r' beyond which the asymptotic expansion is used.
-pub const ASYMPTOTIC_RHO: f64 = 20.0;
+/// The radius ρ = K r' beyond which the asymptotic expansion is used. Its
+/// optimally truncated error is ≈ √(2π/ρ) e^{−ρ} (the smallest term m!/ρ^{m+1},
+/// m ≈ ρ): 1.2e-9 at ρ = 20, which the gradient's factor 2K² made 2.4e-6 of
+/// |G| in finite depth at Kh = 20–40 (issue 14 §4b); 2e-11 at ρ = 24.
+pub const ASYMPTOTIC_RHO: f64 = 24.0;
 
 /// G_w and its derivatives for wave number `k_rad_m` = ω²/g, horizontal
 /// distance `r_m` ≥ 0 and `v_m` = z + ζ ≤ 0.
@@ -105,7 +108,7 @@ pub fn wave_part(k_rad_m: f64, r_m: f64, v_m: f64) -> WavePart {
 }
 
 /// (F₀, F₁) at X ≥ 0, Y ≥ 0 (module docs): the asymptotic expansion for
-/// ρ ≥ 20, the bicubic Hermite table for 1 ≤ ρ < 20, the polar table of the
+/// ρ ≥ 24, the bicubic Hermite table for 2 ≤ ρ < 24, the polar table of the
 /// log-subtracted remainders below (ρ > 0).
 pub fn f0_f1(x: f64, y: f64) -> (f64, f64) {
     let rho = (x * x + y * y).sqrt();
@@ -118,7 +121,7 @@ pub fn f0_f1(x: f64, y: f64) -> (f64, f64) {
     }
 }
 
-/// (F₀, F₁) by the θ-quadrature (no table), for ρ < 20.
+/// (F₀, F₁) by the θ-quadrature (no table), for ρ < [`ASYMPTOTIC_RHO`].
 pub fn f0_f1_direct(x: f64, y: f64) -> (f64, f64) {
     let rho = (x * x + y * y).sqrt();
     if rho >= ASYMPTOTIC_RHO {
@@ -133,9 +136,9 @@ pub fn f0_f1_direct(x: f64, y: f64) -> (f64, f64) {
 pub const TABLE_MIN_RHO: f64 = 2.0;
 /// Table spacing in X and Y.
 const TABLE_STEP: f64 = 0.05;
-const TABLE_N: usize = 401; // 0 … 20
+const TABLE_N: usize = 481; // 0 … 24 = ASYMPTOTIC_RHO
 
-/// Bicubic Hermite table of F₀ and F₁ on [0, 20]² with the exact first and
+/// Bicubic Hermite table of F₀ and F₁ on [0, 24]² with the exact first and
 /// mixed derivatives at the nodes (from the identities in the module docs:
 /// ∂F₀/∂X = −X/q − F₁, ∂F₀/∂Y = −1/ρ − F₀, ∂F₁/∂X = 1/ρ + F₀ − F₁/X,
 /// ∂F₁/∂Y = −X/q − F₁ with q = ρ(ρ + Y)). Interpolation error ~ h⁴ f⁗/384,
@@ -174,9 +177,10 @@ impl Table {
                     return col;
                 }
                 let (mut f0, mut f1) = if first == 0 {
+                    let (h0, h1) = struve_h0_h1(x);
                     (
-                        -FRAC_PI_2 * (struve_h0(x) + libm::y0(x)),
-                        1.0 - FRAC_PI_2 * (struve_h1(x) + libm::y1(x)) - 1.0 / x,
+                        -FRAC_PI_2 * (h0 + libm::y0(x)),
+                        1.0 - FRAC_PI_2 * (h1 + libm::y1(x)) - 1.0 / x,
                     )
                 } else {
                     near(x, first as f64 * h)
@@ -360,9 +364,38 @@ impl PolarTable {
 fn near(x: f64, y: f64) -> (f64, f64) {
     let (i0, i1) = theta_integrals(x, y);
     let e = (-y).exp();
-    let f0 = i0 - PI * e * struve_h0(x);
-    let f1 = i1 + PI * e * (2.0 / PI - struve_h1(x));
+    let (h0, h1) = struve_h0_h1(x);
+    let f0 = i0 - PI * e * h0;
+    let f1 = i1 + PI * e * (2.0 / PI - h1);
     (f0, f1)
+}
+
+/// The Struve functions (H₀(X), H₁(X)): the power series of `special` up to
+/// X = 20 (its terms reach ≈ 10⁷ there, so ≈ 1e-9 lost to cancellation, and
+/// more beyond), above it H_ν = Y_ν + (1/π)Σₖ Γ(k+½)(X/2)^{ν−2k−1}/Γ(ν+½−k)
+/// (A&S 12.1.31), optimally truncated (error ~ e^{−2X}): for the table's
+/// nodes at Y = 0 and the θ-quadrature up to ρ = 24.
+fn struve_h0_h1(x: f64) -> (f64, f64) {
+    if x <= 20.0 {
+        return (struve_h0(x), struve_h1(x));
+    }
+    // term ratios −(2k+1)²/X² (ν = 0) and (1+2k)(1−2k)/X² (ν = 1)
+    let (mut t0, mut t1) = (2.0 / (PI * x), 2.0 / PI);
+    let (mut s0, mut s1) = (t0, t1);
+    let x2 = x * x;
+    for k in 0..60 {
+        let kf = k as f64;
+        let n0 = -t0 * (2.0 * kf + 1.0).powi(2) / x2;
+        let n1 = t1 * (1.0 + 2.0 * kf) * (1.0 - 2.0 * kf) / x2;
+        if n0.abs() > t0.abs() || n0.abs() < 1e-18 * s0.abs() {
+            break;
+        }
+        s0 += n0;
+        s1 += n1;
+        t0 = n0;
+        t1 = n1;
+    }
+    (libm::y0(x) + s0, libm::y1(x) + s1)
 }
 
 /// (2/π)∫₀^{π/2} (Re[e^ζE₁(ζ)], cos θ Im[e^ζE₁(ζ)]) dθ in s = π/2 − θ,
@@ -401,7 +434,7 @@ fn theta_integrals(x: f64, y: f64) -> (f64, f64) {
     (i0 * 2.0 / PI, i1 * 2.0 / PI)
 }
 
-/// Asymptotic expansion for ρ ≥ 20 (module docs).
+/// Asymptotic expansion for ρ ≥ [`ASYMPTOTIC_RHO`] (module docs).
 fn asymptotic(x: f64, y: f64, rho: f64) -> (f64, f64) {
     let mu = y / rho;
     let s = x / rho;
@@ -509,11 +542,11 @@ pub(crate) mod tests {
 
     #[test]
     fn table_matches_direct_evaluation() {
-        // every 7th table cell centre and off-node points over 1 ≤ ρ < 20
+        // every 7th table cell centre and off-node points over 2 ≤ ρ < 24
         let mut worst: f64 = 0.0;
         let mut at = (0.0, 0.0);
-        for i in 0..140 {
-            for j in 0..140 {
+        for i in 0..170 {
+            for j in 0..170 {
                 let x = 0.0071 + i as f64 * 0.1429;
                 let y = 0.0033 + j as f64 * 0.1431;
                 let rho = (x * x + y * y).sqrt();
@@ -584,9 +617,10 @@ pub(crate) mod tests {
     fn near_and_asymptotic_agree_at_the_switch() {
         for k in 0..=20 {
             let a = FRAC_PI_2 * k as f64 / 20.0;
-            let (x, y) = (20.0 * a.cos(), 20.0 * a.sin());
-            let (n0, n1) = near(x.min(19.999), y);
-            let (x2, y2) = (x.min(19.999), y);
+            let r = ASYMPTOTIC_RHO - 1e-3;
+            let (x, y) = (r * a.cos(), r * a.sin());
+            let (n0, n1) = near(x, y);
+            let (x2, y2) = (x, y);
             let rho = (x2 * x2 + y2 * y2).sqrt();
             let (a0, a1) = asymptotic(x2, y2, rho);
             // the optimally truncated asymptotic series has error ~ 20!/20^21 ≈ 1e-9 at ρ = 20

@@ -120,26 +120,68 @@ pub fn john_roots_rad_m(k_inf_rad_m: f64, depth_m: f64, n: usize) -> Vec<f64> {
 /// (step 0.1: error < 1e-15 relative for x ≥ 0.5).
 pub fn bessel_k0_k1(x: f64) -> (f64, f64) {
     let step: f64 = 0.1;
+    let nodes = cosh_nodes();
     let mut k0 = 0.5 * (-x).exp();
     let mut k1 = 0.0;
     let mut t = step;
+    let mut j = 0;
     loop {
-        let e = (-x * t.cosh()).exp();
+        // cosh t of the node, tabulated (the same t, the same bits)
+        let c = nodes.get(j).copied().unwrap_or_else(|| t.cosh());
+        let e = (-x * c).exp();
         k0 += e;
-        k1 += e * t.cosh();
+        k1 += e * c;
         if e < 1e-18 * k0 {
             break;
         }
         t += step;
+        j += 1;
     }
     k1 += 0.5 * (-x).exp();
     (k0 * step, k1 * step)
 }
 
+/// cosh t at the trapezoidal nodes t = 0.1, 0.2, … of [`bessel_k0_k1`] (t
+/// accumulated as there), up to t = 25 (x cosh t > 41 for every x > 1e-9).
+fn cosh_nodes() -> &'static [f64] {
+    static NODES: std::sync::OnceLock<Vec<f64>> = std::sync::OnceLock::new();
+    NODES.get_or_init(|| {
+        let mut t: f64 = 0.1;
+        (0..250)
+            .map(|_| {
+                let c = t.cosh();
+                t += 0.1;
+                c
+            })
+            .collect()
+    })
+}
+
 /// The full G (all terms) by John's series, with ∂/∂R, ∂/∂z, ∂/∂ζ, for R > 0.
 pub fn john_series(k_inf: f64, h: f64, r: f64, z: f64, zeta: f64) -> [C; 4] {
+    let k0 = k0_rad_m(k_inf, h);
+    let roots = john_roots_rad_m(k_inf, h, john_modes(h, r));
+    john_series_with(k_inf, h, k0, &roots, r, z, zeta)
+}
+
+/// Evanescent modes John's series takes at horizontal distance `r` (those
+/// with kₙR ≤ 45 and one more; [`john_series`]).
+pub(crate) fn john_modes(h: f64, r: f64) -> usize {
+    (((45.0 / r) * h / PI).ceil() as usize + 1).min(100_000)
+}
+
+/// [`john_series`] with k₀ and the roots kₙ given (at least
+/// [`john_modes`]`(h, r)` of them; a frequency's table computes them once).
+pub(crate) fn john_series_with(
+    k_inf: f64,
+    h: f64,
+    k0: f64,
+    roots: &[f64],
+    r: f64,
+    z: f64,
+    zeta: f64,
+) -> [C; 4] {
     let kk = k_inf;
-    let k0 = k0_rad_m(kk, h);
     let ea = (-2.0 * k0 * (z + h)).exp();
     let eb = (-2.0 * k0 * (zeta + h)).exp();
     let eh = (-2.0 * k0 * h).exp();
@@ -159,9 +201,7 @@ pub fn john_series(k_inf: f64, h: f64, r: f64, z: f64, zeta: f64) -> [C; 4] {
     let mut gz = w * cz;
     let mut gzeta = w * czeta;
     // evanescent modes
-    let n_max = ((45.0 / r) * h / PI).ceil() as usize + 1;
-    let n_max = n_max.min(100_000);
-    for (i, kn) in john_roots_rad_m(kk, h, n_max).into_iter().enumerate() {
+    for (i, &kn) in roots.iter().take(john_modes(h, r)).enumerate() {
         let x = kn * r;
         if x > 45.0 && i > 0 {
             break;
@@ -176,6 +216,19 @@ pub fn john_series(k_inf: f64, h: f64, r: f64, z: f64, zeta: f64) -> [C; 4] {
         gzeta += -cn * kn * ca * sb * bk0;
     }
     [g, gr, gz, gzeta]
+}
+
+/// The wave part from John's series `john` of G (all terms) at (r, z, ζ):
+/// the three Rankine terms subtracted.
+pub(crate) fn john_wave_part(john: [C; 4], h: f64, r: f64, z: f64, zeta: f64) -> FiniteWavePart {
+    let [g, gr, gz, gzeta] = john;
+    let rk = rankine_terms(h, r, z, zeta);
+    FiniteWavePart {
+        g: g - rk[0],
+        dg_dr: gr - rk[1],
+        dg_dz: gz - rk[2],
+        dg_dzeta: gzeta - rk[3],
+    }
 }
 
 /// 1/r + 1/r′ + 1/r₂ and its derivatives (∂R, ∂z, ∂ζ).
@@ -204,14 +257,7 @@ pub fn wave_part(k_inf_rad_m: f64, depth_m: f64, r_m: f64, z_m: f64, zeta_m: f64
     let h = depth_m;
     let (z, zeta) = (z_m.clamp(-h, 0.0), zeta_m.clamp(-h, 0.0));
     if r_m >= JOHN_MIN_R_OVER_H * h {
-        let [g, gr, gz, gzeta] = john_series(k_inf_rad_m, h, r_m, z, zeta);
-        let rk = rankine_terms(h, r_m, z, zeta);
-        return FiniteWavePart {
-            g: g - rk[0],
-            dg_dr: gr - rk[1],
-            dg_dz: gz - rk[2],
-            dg_dzeta: gzeta - rk[3],
-        };
+        return john_wave_part(john_series(k_inf_rad_m, h, r_m, z, zeta), h, r_m, z, zeta);
     }
     let d = deep::wave_part(k_inf_rad_m, r_m, z + zeta);
     let rem = remainder(k_inf_rad_m, h, r_m, z, zeta);
@@ -743,9 +789,10 @@ mod tests {
     /// Issue 14 bug 1a: where tanh(Kh) = 1 to a few ulps (Kh ≈ 15–18.5, k₀ − K
     /// ≈ 2K e^{−2Kh}) the direct and the tabulated wave parts against the
     /// same brute force and tolerance as `against_brute_force`, through the
-    /// band into the deep-water range (k₀ = K in floating point). Worst 2.4e-6,
-    /// only where K·r′ ∈ [20, 21.4] (the deep-water part's asymptotic branch,
-    /// 3e-6 allowed there); < 1e-6 everywhere else.
+    /// band into the deep-water range (k₀ = K in floating point). Everywhere
+    /// < 1e-6 (before issue 14 §4b 2.4e-6 where K·r′ ∈ [20, 21.4], just past the
+    /// deep-water function's switch to its asymptotic series, then at ρ = 20,
+    /// now at 24: `deep::ASYMPTOTIC_RHO`).
     #[test]
     fn large_kh_against_brute_force() {
         let h = 1.0;
@@ -774,14 +821,8 @@ mod tests {
                         for (what, o) in [("direct", direct[i]), ("table", tab[i])] {
                             let e = rel(o, b[i], b[0].norm());
                             worst = worst.max(e);
-                            // just past the deep-water function's switch to its
-                            // asymptotic series (ρ = K·r′ = 20, `deep` module) its
-                            // gradient is ≈ 2.4e-6 of |G| off here, direct and table
-                            // alike: that part is deep water's, not the depth terms'
-                            let rho = kh / h * (r * r + (z + zeta) * (z + zeta)).sqrt();
-                            let tolerance = if (20.0..22.0).contains(&rho) { 3e-6 } else { 1e-6 };
                             assert!(
-                                e < tolerance,
+                                e < 1e-6,
                                 "{what} Kh={kh} R/h={rh} z={z} ζ={zeta} comp {i}: {o} vs {} ({e:e})",
                                 b[i]
                             );

@@ -74,6 +74,10 @@ struct Grid {
 pub struct FiniteDepthTable {
     k_inf_rad_m: f64,
     depth_m: f64,
+    /// k₀ and the evanescent roots kₙ John's series needs from R = 2h on
+    /// (once per frequency instead of per pair).
+    k0_rad_m: f64,
+    john_roots_rad_m: Vec<f64>,
     t: Grid,
     s: Grid,
 }
@@ -169,9 +173,16 @@ impl FiniteDepthTable {
             [(-2.0 * h + d, 1.0, false), (-2.0 * h - d, -1.0, false)]
         });
         let inv_step = 1.0 / step;
+        let john_min_r = JOHN_MIN_R_OVER_H * h;
         FiniteDepthTable {
             k_inf_rad_m: kk,
             depth_m: h,
+            k0_rad_m: super::finite::k0_rad_m(kk, h),
+            john_roots_rad_m: super::finite::john_roots_rad_m(
+                kk,
+                h,
+                super::finite::john_modes(h, john_min_r),
+            ),
             t: radial.grid(&rule, &t_w, r_axis[0], v_axis[0], inv_step),
             s: radial.grid(&rule, &s_w, r_axis[0], d_axis[0], inv_step),
         }
@@ -183,10 +194,20 @@ impl FiniteDepthTable {
     #[inline]
     pub fn wave_part(&self, r_m: f64, z_m: f64, zeta_m: f64) -> FiniteWavePart {
         let h = self.depth_m;
-        if r_m >= JOHN_MIN_R_OVER_H * h {
-            return super::finite::wave_part(self.k_inf_rad_m, h, r_m, z_m, zeta_m);
-        }
         let (z, zeta) = (z_m.clamp(-h, 0.0), zeta_m.clamp(-h, 0.0));
+        if r_m >= JOHN_MIN_R_OVER_H * h {
+            // as super::finite::wave_part, with this frequency's k₀ and roots
+            let john = super::finite::john_series_with(
+                self.k_inf_rad_m,
+                h,
+                self.k0_rad_m,
+                &self.john_roots_rad_m,
+                r_m,
+                z,
+                zeta,
+            );
+            return super::finite::john_wave_part(john, h, r_m, z, zeta);
+        }
         let v = z + zeta;
         let d = deep::wave_part(self.k_inf_rad_m, r_m, v);
         let t = self.t.eval(r_m, v);

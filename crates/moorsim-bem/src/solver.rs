@@ -1263,9 +1263,7 @@ pub struct ParitySolve {
 }
 
 /// Relative residual to which block GMRES solves ([`solve`]): far below the
-/// discretisation error; it is also what separates a symmetric (half or
-/// quarter mesh, LU below 512 unknowns) from a full-mesh (GMRES) solve of the
-/// same mesh (≈ 1e-5 of the largest coefficient, tests/finite_depth_symmetry.rs).
+/// discretisation error.
 pub const GMRES_RELATIVE_TOLERANCE: f64 = 1e-7;
 
 /// Solve for the right-hand sides `rhs[k][J]` (normal velocity at full body

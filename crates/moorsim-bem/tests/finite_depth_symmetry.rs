@@ -82,13 +82,11 @@ fn difference(a: &FrequencyResult, b: &FrequencyResult) -> f64 {
 /// Hemisphere R = 1 m with a lid in h = 1.5 m (the bed half a radius below
 /// the body, so the depth terms matter), ω = 2 rad/s, waves at 30°: the
 /// quarter mesh with both symmetry planes and the half with one against the
-/// full mesh. They are the same discretisation, but with the default settings
-/// the symmetric path and the full-mesh path do not agree to round-off — in
+/// full mesh. They are the same discretisation, but the symmetric path and the full-mesh path do not agree to round-off — in
 /// deep water either: A, B, X differ by up to 1.6e-5 (source) and 6e-7
-/// (potential) of their largest entry there. The cause (issue 14 §4a, next
-/// test): the full mesh is solved by GMRES to a relative residual of 1e-7, the
-/// half and quarter by the LU; with the LU on all three they agree to
-/// round-off. Asserted: finite depth
+/// (potential) of their largest entry there (not the reciprocity shortcut,
+/// not GMRES: all three are solved by the LU here; the cause is not found).
+/// Asserted: finite depth
 /// within 1e-4 and within twice the deep-water difference, i.e. the symmetry
 /// planes are used in finite depth and as exactly as in deep water. The
 /// potential formulation against the source formulation (quarter): the
@@ -168,17 +166,16 @@ fn symmetry_planes_and_potential_formulation_in_finite_depth() {
     assert!(d < 0.08, "{d:e}");
 }
 
-/// Issue 14 §4a, the cause of the 1e-5 above: the full mesh (768 hull + lid
-/// panels, ≥ `iterative_min_unknowns` = 512) is solved by block GMRES to a
-/// relative residual of 1e-7 (`solver::GMRES_RELATIVE_TOLERANCE`), the half
-/// and quarter (< 512 unknowns per parity) by the dense LU. With the LU on
-/// every mesh the three agree to round-off: asserted < 1e-10 of the largest
-/// entry (measured ≈ 1e-13; an N ≈ 900 LU loses ≈ log10(N·cond) ≈ 4 digits at most).
-/// Also the reciprocity shortcut with symmetry planes (one kernel evaluation per
-/// image for a pair and its transpose) against the image-by-image assembly:
-/// the same sums in another order, < 1e-12 asserted.
+/// The reciprocity shortcut with symmetry planes (issue 14 §3: one kernel
+/// evaluation per image for a pair and its transpose) against the
+/// image-by-image assembly (`reciprocity: false`) on the half and quarter
+/// meshes: the same terms summed in another order, < 1e-12 asserted
+/// (measured 1.2e-16–2.1e-16 in the source formulation; the potential
+/// formulation's fused S·V_n path does not use the shortcut with symmetry: 0).
+/// (Issue 14 §4a: all three meshes have < 512 unknowns, so all are solved by
+/// the LU: GMRES's tolerance is not the cause of the 1e-5 above.)
 #[test]
-fn symmetric_and_full_mesh_agree_to_round_off_with_the_lu() {
+fn reciprocity_with_symmetry_planes() {
     let quarter = common::quarter(&hemisphere(1.0, 16, 6, true).expect("mesh"));
     let quarter_lid = quarter.waterplane_lid_at(0.35, -1e-3).expect("lid");
     let port_half = |m: &moorsim_mesh::Mesh| {
@@ -190,36 +187,26 @@ fn symmetric_and_full_mesh_agree_to_round_off_with_the_lu() {
             .expect("half")
     };
     let bodies = [
-        BemBody::new(&quarter.full(), Some(&quarter_lid.full())).expect("full"),
         BemBody::new(&port_half(&quarter), Some(&port_half(&quarter_lid))).expect("half"),
         BemBody::new(&quarter, Some(&quarter_lid)).expect("quarter"),
     ];
-    assert!(bodies[0].n_elements() >= SolverSettings::default().iterative_min_unknowns);
     for depth in [WaterDepth::Infinite, WaterDepth::Finite(1.5)] {
         for formulation in [Formulation::Source, Formulation::Potential] {
-            let lu = SolverSettings {
-                velocities: false,
-                formulation,
-                iterative_min_unknowns: usize::MAX,
-                ..SolverSettings::default()
-            };
-            let r: Vec<FrequencyResult> = bodies.iter().map(|b| solve_with(b, depth, lu, 2.0)).collect();
-            for (name, other) in [("half", &r[1]), ("quarter", &r[2])] {
-                let d = difference(other, &r[0]);
-                println!("{depth:?} {formulation:?}, LU everywhere: {name} against the full mesh {d:.2e}");
-                assert!(d < 1e-10, "{depth:?} {formulation:?} {name}: {d:e}");
-            }
-            for (name, b, with) in [("half", &bodies[1], &r[1]), ("quarter", &bodies[2], &r[2])] {
-                let without = solve_with(
-                    b,
-                    depth,
-                    SolverSettings {
-                        reciprocity: false,
-                        ..lu
-                    },
-                    2.0,
-                );
-                let d = difference(&without, with);
+            for (name, b) in [("half", &bodies[0]), ("quarter", &bodies[1])] {
+                // near-field radius 2 panel radii (default 8): on this small
+                // hemisphere the default leaves no pair whose images are all
+                // one-point pairs, so the shortcut would not be exercised
+                let settings = |reciprocity| SolverSettings {
+                    velocities: false,
+                    formulation,
+                    reciprocity,
+                    near_field_ratio: 2.0,
+                    exact_ratio: 1.0,
+                    ..SolverSettings::default()
+                };
+                let with = solve_with(b, depth, settings(true), 2.0);
+                let without = solve_with(b, depth, settings(false), 2.0);
+                let d = difference(&without, &with);
                 println!("{depth:?} {formulation:?}: {name} without the reciprocity shortcut {d:.2e}");
                 assert!(d < 1e-12, "{depth:?} {formulation:?} {name}: {d:e}");
             }

@@ -768,7 +768,8 @@ pub fn assemble_with_rhs(
     // G(x_e; R_m c_i) = G(R_m x_e; c_i) = G(x_i; R_m c_e) (G symmetric), and
     // ∇_x G(x_e; R_m c_i) = R_m ∇_ξ G(x_i; ξ)|_{R_m c_e}, ∇_ξ likewise with ∇_x:
     // one kernel evaluation per image gives both entries of every parity.
-    let images_both_ways = |i: usize, e: usize| -> Option<([[C; 5]; 4], [[C; 5]; 4])> {
+    type PairEntries = ([[C; 5]; 4], [[C; 5]; 4]);
+    let images_both_ways = |i: usize, e: usize| -> Option<PairEntries> {
         let pi = &body.elements[i].flat;
         let pe = &body.elements[e].flat;
         if (0..nimg)

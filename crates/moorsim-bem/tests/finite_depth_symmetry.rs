@@ -22,6 +22,16 @@ fn solve(
     reciprocity: bool,
     omega: f64,
 ) -> FrequencyResult {
+    let settings = SolverSettings {
+        velocities: false,
+        formulation,
+        reciprocity,
+        ..SolverSettings::default()
+    };
+    solve_with(body, depth, settings, omega)
+}
+
+fn solve_with(body: &BemBody, depth: WaterDepth, settings: SolverSettings, omega: f64) -> FrequencyResult {
     let vol = 2.0 / 3.0 * PI;
     let mut m = [[0.0; 6]; 6];
     let mut c = [[0.0; 6]; 6];
@@ -46,12 +56,7 @@ fn solve(
         far_field_drift: false,
         near_field_drift: false,
         limits: false,
-        settings: SolverSettings {
-            velocities: false,
-            formulation,
-            reciprocity,
-            ..SolverSettings::default()
-        },
+        settings,
     };
     solve_frequency(body, &spec, omega).expect("solve")
 }
@@ -77,11 +82,11 @@ fn difference(a: &FrequencyResult, b: &FrequencyResult) -> f64 {
 /// Hemisphere R = 1 m with a lid in h = 1.5 m (the bed half a radius below
 /// the body, so the depth terms matter), ω = 2 rad/s, waves at 30°: the
 /// quarter mesh with both symmetry planes and the half with one against the
-/// full mesh. They are the same discretisation, but the symmetric path and
-/// the full-mesh path do not agree to round-off — in deep water either: A, B,
-/// X differ by up to 1.6e-5 (source) and 6e-7 (potential) of their largest
-/// entry there (not the reciprocity shortcut: without it the full mesh
-/// changes by 1e-16; the cause is not found yet). Asserted: finite depth
+/// full mesh. They are the same discretisation, but the symmetric path and the full-mesh path do not agree to round-off — in
+/// deep water either: A, B, X differ by up to 1.6e-5 (source) and 6e-7
+/// (potential) of their largest entry there (not the reciprocity shortcut,
+/// not GMRES: all three are solved by the LU here; the cause is not found).
+/// Asserted: finite depth
 /// within 1e-4 and within twice the deep-water difference, i.e. the symmetry
 /// planes are used in finite depth and as exactly as in deep water. The
 /// potential formulation against the source formulation (quarter): the
@@ -159,4 +164,52 @@ fn symmetry_planes_and_potential_formulation_in_finite_depth() {
         potential.added_mass[2][2], source.added_mass[2][2], potential.damping[2][2], source.damping[2][2]
     );
     assert!(d < 0.08, "{d:e}");
+}
+
+/// The reciprocity shortcut with symmetry planes (issue 14 §3: one kernel
+/// evaluation per image for a pair and its transpose) against the
+/// image-by-image assembly (`reciprocity: false`) on the half and quarter
+/// meshes: the same terms summed in another order, < 1e-12 asserted
+/// (measured 1.2e-16–2.1e-16 in the source formulation; the potential
+/// formulation's fused S·V_n path does not use the shortcut with symmetry: 0).
+/// (Issue 14 §4a: all three meshes have < 512 unknowns, so all are solved by
+/// the LU: GMRES's tolerance is not the cause of the 1e-5 above.)
+#[test]
+fn reciprocity_with_symmetry_planes() {
+    let quarter = common::quarter(&hemisphere(1.0, 16, 6, true).expect("mesh"));
+    let quarter_lid = quarter.waterplane_lid_at(0.35, -1e-3).expect("lid");
+    let port_half = |m: &moorsim_mesh::Mesh| {
+        m.full()
+            .symmetric_part(moorsim_mesh::Symmetry {
+                xz_plane: true,
+                yz_plane: false,
+            })
+            .expect("half")
+    };
+    let bodies = [
+        BemBody::new(&port_half(&quarter), Some(&port_half(&quarter_lid))).expect("half"),
+        BemBody::new(&quarter, Some(&quarter_lid)).expect("quarter"),
+    ];
+    for depth in [WaterDepth::Infinite, WaterDepth::Finite(1.5)] {
+        for formulation in [Formulation::Source, Formulation::Potential] {
+            for (name, b) in [("half", &bodies[0]), ("quarter", &bodies[1])] {
+                // near-field radius 2 panel radii (default 8): on this small
+                // hemisphere the default leaves no pair whose images are all
+                // one-point pairs, so the shortcut would not be exercised
+                let settings = |reciprocity| SolverSettings {
+                    velocities: false,
+                    formulation,
+                    reciprocity,
+                    near_field_ratio: 2.0,
+                    exact_ratio: 1.0,
+                    ..SolverSettings::default()
+                };
+                let with = solve_with(b, depth, settings(true), 2.0);
+                let without = solve_with(b, depth, settings(false), 2.0);
+                let d = difference(&without, &with);
+                println!("{depth:?} {formulation:?}: {name} without the reciprocity shortcut {d:.2e}");
+                assert!(d < 1e-12, "{depth:?} {formulation:?} {name}: {d:e}");
+            }
+        }
+    }
 }

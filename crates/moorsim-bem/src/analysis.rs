@@ -66,13 +66,13 @@ pub struct FrequencyResult {
     pub damping: Matrix6,
     /// Damping from the Kochin functions (energy flux at infinity).
     pub damping_far_field: Matrix6,
-    /// [heading][dof]
+    /// `[heading][dof]`
     pub froude_krylov: Vec<[C; 6]>,
     pub diffraction: Vec<[C; 6]>,
     pub excitation: Vec<[C; 6]>,
     pub haskind: Vec<[C; 6]>,
     pub rao: Vec<[C; 6]>,
-    /// [heading][dof] surge, sway, yaw from the far field (others NaN).
+    /// `[heading][dof]`: surge, sway, yaw from the far field (others NaN).
     pub drift_far_field: Option<Vec<[f64; 6]>>,
     pub drift_near_field: Option<Vec<[f64; 6]>>,
     /// Kochin functions of the total disturbance (diffraction + radiation by

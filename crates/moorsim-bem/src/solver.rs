@@ -967,7 +967,7 @@ pub fn assemble_with_rhs(
 /// The potential at arbitrary field points `points_m` (e.g. on the
 /// waterline) of the source solutions `sigma` (per problem, per full element):
 /// φ(x) = Σ_J σ_J · (−1/4π)∫∫_J G(x; ξ) dS with the same tiered quadrature as
-/// the assembly ([`field_at_points`] without the gradient). Returns [problem][point].
+/// the assembly ([`field_at_points`] without the gradient). Returns `[problem][point]`.
 pub fn potential_at_points(
     body: &BemBody,
     fs: FreeSurface,
@@ -983,7 +983,7 @@ pub fn potential_at_points(
 
 /// The 2×2 Gauss points (moved 1e-6 panel radii into the fluid) and weights of
 /// every full element, and the disturbance velocity of every problem of the
-/// source solution `sol` there: [problem][element][point]. The centroid
+/// source solution `sol` there: `[problem][element][point]`. The centroid
 /// velocity of `sol` is corrected by the panels within the near-field radius
 /// directly or through their free-surface image — the own panel, whose tangential velocity
 /// varies strongly (logarithmically at its edges), and its neighbours — through
@@ -1090,12 +1090,12 @@ pub fn velocity_at_gauss_points(
 pub struct GaussVelocities {
     /// Per full element: 4 × (point, weight); the weights sum to the panel area.
     pub points: Vec<[([f64; 3], f64); 4]>,
-    /// [problem][element][point].
+    /// `[problem][element][point]`.
     pub velocity: Vec<Vec<[[C; 3]; 4]>>,
 }
 
 /// The disturbance potential and its gradient at field points `points_m` (in
-/// the fluid, off the body) of the source solutions `sigma`: [problem][point].
+/// the fluid, off the body) of the source solutions `sigma`: `[problem][point]`.
 pub fn field_at_points(
     body: &BemBody,
     fs: FreeSurface,

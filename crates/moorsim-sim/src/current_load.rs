@@ -412,8 +412,8 @@ impl CurrentLoad {
     }
 
     /// Linearisation at rest at heading ψ₀ (eq. 5.4.1.10 structure):
-    /// returns (D, S) with D[k][j] = ∂X_k/∂ν_j (ν = u, v, r) and
-    /// S[k] = ∂X_k/∂x6. The |r| terms of the viscous fit have no derivative
+    /// returns (D, S) with `D[k][j]` = ∂X_k/∂ν_j (ν = u, v, r) and
+    /// `S[k]` = ∂X_k/∂x6. The |r| terms of the viscous fit have no derivative
     /// at r = 0 and contribute nothing (their odd part is zero).
     pub fn linearise(&self, heading_rad: f64) -> ([[f64; 3]; 3], [f64; 3]) {
         let vc = self.speed_m_s;

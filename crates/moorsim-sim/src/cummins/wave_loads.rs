@@ -107,7 +107,7 @@ pub struct FirstOrderWaveLoads {
     pub ramp_s: f64,
 }
 
-/// The excitation table on the full circle: (heading rad, table [ω][dof]).
+/// The excitation table on the full circle: (heading rad, table `[ω][dof]`).
 fn full_circle(db: &HydroDb) -> Result<Vec<(f64, Vec<[Complex64; 6]>)>> {
     let mut grid: Vec<(f64, Vec<[Complex64; 6]>)> = Vec::new();
     let norm = |h: f64| h.rem_euclid(2.0 * PI);

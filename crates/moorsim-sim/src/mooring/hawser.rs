@@ -231,7 +231,7 @@ impl Hawser {
 
     /// Linearised stiffness in body-axis perturbations (δx1, δx2, δx6) at
     /// the given position (Wichers eq. 5.4.1.10 generalised to an off-centre
-    /// fairlead): C[k][j] = −∂X_k/∂η_j, the horizontal-plane reduction
+    /// fairlead): `C[k][j]` = −∂X_k/∂η_j, the horizontal-plane reduction
     /// ([`super::planar_stiffness`]) of the 6×6 point stiffness with the
     /// taut-line K_p = CE·u uᵀ + (FF/LE)(I − u uᵀ).
     pub fn stiffness(&self, x: f64, y: f64, psi: f64) -> [[f64; 3]; 3] {

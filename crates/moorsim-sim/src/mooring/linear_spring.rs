@@ -124,7 +124,7 @@ impl LinearSpring {
     }
 
     /// Linearised stiffness in body-axis perturbations (δx1, δx2, δx6),
-    /// C[k][j] = −∂X_k/∂η_j, the same convention as
+    /// `C[k][j]` = −∂X_k/∂η_j, the same convention as
     /// [`super::hawser::Hawser::stiffness`]: with δx(earth) = T δη and
     /// X = Tᵀ F, C = Tᵀ K T (blocks) plus the rotation of the body axes,
     /// −∂(TᵀF)/∂x6 = (−X2, X1) in column 6.

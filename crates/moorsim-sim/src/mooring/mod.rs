@@ -20,18 +20,18 @@
 //!
 //! **A point load.** A force F(p) at a point p = G + r of the body (r in
 //! earth axes) whose translational stiffness is K_p = −∂F/∂p gives
-//! (δp = δx − [r×] δθ, M = r × F, δr = δθ × r):
+//! (`δp = δx − [r×] δθ`, M = r × F, δr = δθ × r):
 //!
-//! K = [[K_p, −K_p [r×]], [[r×] K_p, −[F×][r×] − [r×] K_p [r×]]]
+//! `K = [[K_p, −K_p [r×]], [[r×] K_p, −[F×][r×] − [r×] K_p [r×]]]`
 //!
 //! ([`point_stiffness`]; MoorPy `Body.getStiffnessA` uses the same form).
 //! The θθ block is not symmetric: the load itself turns with the body.
 //!
 //! **Another reference point.** About Q = G + d (d in earth axes, a body
-//! point): W_Q = Tᵀ W_G with T = [[I, [d×]], [0, I]] (u_G = T u_Q), and
+//! point): W_Q = Tᵀ W_G with `T = [[I, [d×]], [0, I]]` (u_G = T u_Q), and
 //! because d turns with the body,
 //!
-//! K_Q = Tᵀ K_G T + [[0, 0], [0, [F×][d×]]]
+//! `K_Q = Tᵀ K_G T + [[0, 0], [0, [F×][d×]]]`
 //!
 //! ([`stiffness_about`], tested against the direct computation).
 //!
@@ -160,7 +160,7 @@ pub fn point_wrench(force_n: [f64; 3], r_m: [f64; 3]) -> Wrench {
 }
 
 /// The stiffness about the body point Q = G + d (d in earth axes) from the
-/// stiffness `k_g` about G and the wrench: K_Q = Tᵀ K_G T + [[0,0],[0,[F×][d×]]].
+/// stiffness `k_g` about G and the wrench: `K_Q = Tᵀ K_G T + [[0,0],[0,[F×][d×]]]`.
 pub fn stiffness_about(k_g: &Stiffness6, wrench: &Wrench, d_m: [f64; 3]) -> Stiffness6 {
     let dx = skew(d_m);
     let mut t = [[0.0; 6]; 6];

@@ -1,0 +1,32 @@
+//! The integration tests of moorsim-cli, one module per file of `tests/`, in one
+//! test binary: each test binary is compiled and linked on its own, and one
+//! binary instead of one per file saves minutes of CI. Run one file with
+//! `cargo test -p moorsim-cli --test integration -- FILE::`. A new test file is
+//! listed here (the crate's Cargo.toml sets `autotests = false`).
+
+#[path = "bem.rs"]
+mod bem;
+#[path = "cache.rs"]
+mod cache;
+#[path = "chain.rs"]
+mod chain;
+#[path = "cli.rs"]
+mod cli;
+#[path = "hydrodb_seam.rs"]
+mod hydrodb_seam;
+#[path = "mooring.rs"]
+mod mooring;
+#[path = "morison.rs"]
+mod morison;
+#[path = "mutations.rs"]
+mod mutations;
+#[path = "reproducible.rs"]
+mod reproducible;
+#[path = "safety.rs"]
+mod safety;
+#[path = "spm.rs"]
+mod spm;
+#[path = "strip.rs"]
+mod strip;
+#[path = "surge_hydrodb.rs"]
+mod surge_hydrodb;

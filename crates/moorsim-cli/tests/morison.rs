@@ -256,3 +256,74 @@ time_domain = { regular_omega_rad_s = [1.0], regular_periods = 20, stretching = 
     println!("Wheeler {wheeler:.1} N, mean waterline {plain:.1} N");
     assert!(wheeler.abs() < 0.01 * extrapolated && plain.abs() < 0.01 * extrapolated);
 }
+
+/// `[analysis.morison]` feeds `[analysis.surge_spectral]` in the same load
+/// case (issue 13 §3): the spar of `morison-spar-time-domain` (column
+/// D = 8 m, 20 m submerged, C_a = 1; sphere footing 900 m³, C_a = 0.5; mass
+/// ρ∇) moored in surge. Independent: M = ρ(π 4² 20 + 900) and a11 =
+/// ρ(1 · π 4² 20 + 0.5 · 900) (the Morison added mass of the members; the
+/// waterline falls on a segment end, so the segment sums are exact to
+/// round-off: 1e-9). The drift is `morison_viscous` at the first amplitude.
+#[test]
+fn the_morison_database_feeds_the_surge_analysis() {
+    let dir = scratch("morison-surge-chain");
+    let text = r#"
+title = "spar: Morison database then slow surge"
+[environment]
+water_depth_m = "infinite"
+[environment.waves]
+spectrum = "jonswap"
+hs_m = 4.0
+tp_s = 10.0
+gamma = 3.3
+direction_deg = 0.0
+[structure]
+mooring_stiffness = [1.240069e6, 0.0, 0.0, 0.0, 0.0, 0.0]
+[structure.mass]
+cog_m = [0.0, 0.0, -20.0]
+radii_of_gyration_m = [9.0, 9.0, 3.0]
+[[structure.members]]
+name = "column"
+end_a_m = [0.0, 0.0, -20.0]
+end_b_m = [0.0, 0.0, 5.0]
+diameter_m = 8.0
+drag_coefficient = 1.0
+added_mass_coefficient = 1.0
+segments = 10
+[[structure.footings]]
+name = "footing"
+kind = "sphere"
+centre_m = [0.0, 0.0, -26.0]
+volume_m3 = 900.0
+added_mass_coefficient = 0.5
+drag_coefficient = 0.47
+[analysis.morison]
+headings_deg = [0.0]
+omega_min_rad_s = 0.2
+omega_max_rad_s = 1.4
+omega_count = 13
+wave_amplitudes_m = [1.5]
+[mooring]
+surge_stiffness_n_m = 1.240069e6
+[damping]
+surge_linear_n_s_m = 2.0e5
+[analysis.surge_spectral]
+record_duration_s = 3600.0
+"#;
+    let case = dir.join("case.toml");
+    std::fs::write(&case, text).unwrap();
+    let out = dir.join("out");
+    let o = moorsim(&["run", case.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", common::text(&o));
+    let s = common::read_summary(&out);
+    let v = &s["load_cases"][0]["surge_spectral"]["vessel_inputs"];
+    println!("{v}");
+    assert_eq!(v["drift"], "database mean drift `morison_viscous`", "{v}");
+    let column = std::f64::consts::PI * 16.0 * 20.0;
+    let (mass, a11) = (common::num(&v["mass_kg"]), common::num(&v["a11_kg"]));
+    let (mass_ref, a11_ref) = (1025.0 * (column + 900.0), 1025.0 * (column + 450.0));
+    assert!((mass / mass_ref - 1.0).abs() < 1e-9, "{mass} vs {mass_ref}");
+    assert!((a11 / a11_ref - 1.0).abs() < 1e-9, "{a11} vs {a11_ref}");
+    let drift = common::num(&s["load_cases"][0]["surge_spectral"]["mean_drift_force_n"]);
+    assert!(drift > 0.0, "{drift}");
+}

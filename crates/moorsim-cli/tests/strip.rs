@@ -246,3 +246,103 @@ fn ikeda_roll_damping_from_the_case() {
     assert!(!ok);
     assert!(err.contains("bilge_keel_length_m"), "{err}");
 }
+
+/// The box barge of [`BOX_CASE`] with a slow-drift surge analysis in the
+/// same load case: `[analysis.strip]`'s zero-speed database feeds
+/// `[analysis.surge_spectral]` (issue 13 §3).
+/// `with_strip` false: the same case without the `[analysis.strip]` table.
+fn strip_surge_case(with_strip: bool, vessel: &str) -> String {
+    // The frequencies cover the sea (≤ 10 % of its energy outside is allowed).
+    let case = BOX_CASE.replace(
+        "omega_max_rad_s = 1.2\nomega_count = 6",
+        "omega_max_rad_s = 2.4\nomega_count = 12",
+    );
+    let case = if with_strip {
+        case.as_str()
+    } else {
+        case.split("[analysis.strip]").next().unwrap_or_default()
+    };
+    assert!(case.contains("omega_max_rad_s = 2.4") || !with_strip);
+    case.to_string()
+        + r#"[environment.waves]
+spectrum = "pierson-moskowitz"
+hs_m = 2.0
+tp_s = 10.0
+direction_deg = 180.0
+[mooring]
+surge_stiffness_n_m = 2.0e4
+[damping]
+surge_linear_n_s_m = 2.0e4
+[analysis.surge_spectral]
+record_duration_s = 3600.0
+"# + vessel
+}
+
+/// The strip database feeds the surge analysis. Independent: M = ρ∇ of the
+/// box (1025 · 40 · 10 · 2 kg; the strip hull's volume of a box is exact to
+/// round-off). Seam check (not independent): the mean drift force and σ are
+/// those of the same analysis reading the database file the strip solver
+/// wrote alone (`[vessel] hydrodb`), to 1e-12 (the JSON file holds the
+/// shortest round-trip decimals, so the tables are bit-identical).
+/// Strip theory gives no surge added mass, so `[vessel]
+/// surge_added_mass_kg` completes it (required: the error names it).
+#[test]
+fn the_strip_database_feeds_the_surge_analysis() {
+    let a11 = 2.0e4;
+    let vessel = format!("[vessel]\nsurge_added_mass_kg = {a11}\n");
+    let (ok, err, out) = run_box_case("surge-chain", &strip_surge_case(true, &vessel), true);
+    assert!(ok, "{err}");
+    let s = summary(&out);
+    let lc = &s["load_cases"][0];
+    let v = &lc["surge_spectral"]["vessel_inputs"];
+    assert_eq!(v["database_file"], "computed in this case", "{v}");
+    assert_eq!(
+        v["drift"], "database mean drift `strip_gerritsma_beukelman`",
+        "{v}"
+    );
+    let mass = common::num(&v["mass_kg"]);
+    assert!((mass / (1025.0 * 800.0) - 1.0).abs() < 1e-9, "{mass}");
+    assert_eq!(common::num(&v["a11_kg"]), a11);
+    let drift = common::num(&lc["surge_spectral"]["mean_drift_force_n"]);
+    let sigma = common::num(&lc["surge_spectral"]["sigma_m"]);
+    assert!(drift > 0.0 && sigma > 0.0, "{drift} {sigma}");
+    // The same analysis from the file the strip solver wrote.
+    let base = if out.join("hydrodb_speed_0.json").exists() {
+        out.clone()
+    } else {
+        out.join(lc["name"].as_str().unwrap_or(""))
+    };
+    let file = base.join("hydrodb_speed_0.json");
+    let text = strip_surge_case(false, &format!("{vessel}hydrodb = \"{}\"\n", file.display()));
+    let (ok, err, out2) = run_box_case("surge-from-file", &text, true);
+    assert!(ok, "{err}");
+    let lc2 = &summary(&out2)["load_cases"][0]["surge_spectral"];
+    let drift2 = common::num(&lc2["mean_drift_force_n"]);
+    let sigma2 = common::num(&lc2["sigma_m"]);
+    assert!((drift2 - drift).abs() <= 1e-12 * drift, "{drift2} vs {drift}");
+    assert!((sigma2 - sigma).abs() <= 1e-12 * sigma, "{sigma2} vs {sigma}");
+}
+
+/// What the strip database lacks for the simulations is named: surge added
+/// mass, a zero-speed database, one solver per load case.
+#[test]
+fn strip_database_gaps_are_named() {
+    let vessel = "[vessel]\nsurge_added_mass_kg = 2.0e4\n";
+    for (name, text, expect) in [
+        ("no-a11", strip_surge_case(true, ""), "vessel.surge_added_mass_kg"),
+        (
+            "no-zero-speed",
+            strip_surge_case(true, vessel).replace("speeds_m_s = [0.0]", "speeds_m_s = [2.0]"),
+            "add 0 to `speeds_m_s`",
+        ),
+        (
+            "two-solvers",
+            strip_surge_case(true, vessel) + "[analysis.morison]\nwave_amplitudes_m = [1.0]\n",
+            "[analysis.strip] and [analysis.morison] both compute the hydrodynamic database",
+        ),
+    ] {
+        let (ok, err, _) = run_box_case(&format!("gap-{name}"), &text, true);
+        assert!(!ok, "{name}: should fail");
+        assert!(err.contains(expect), "{name}: expected `{expect}` in: {err}");
+    }
+}

@@ -268,7 +268,7 @@ fn cache_key(p: &Prepared) -> cache::Key {
 /// Run `[analysis.bem]` of one load case (or take its result from the cache
 /// in `cache_dir`), write its files into `dir`; returns its `summary.json`
 /// object and the database.
-pub fn run(case: &Case, lc: &LoadCase, dir: &Path, cache_dir: Option<&Path>) -> Result<(Value, HydroDb)> {
+pub fn run(case: &Case, lc: &LoadCase, dir: &Path, cache_dir: Option<&Path>) -> Result<super::Solved> {
     let spec = lc
         .spec
         .analysis
@@ -328,7 +328,10 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, cache_dir: Option<&Path>) -> 
     };
     db.name = lc.name.clone();
     write_files(case, lc, spec, dir, &db, &summary)?;
-    Ok((summary, db))
+    Ok(super::Solved {
+        summary,
+        database: Ok(db),
+    })
 }
 
 /// The cache payload: `{"summary": …, "hydrodb": …}`.

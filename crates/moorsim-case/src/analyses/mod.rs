@@ -76,6 +76,43 @@ pub fn requested(tables: &AnalysisTables) -> Vec<AnalysisKind> {
     present.into_iter().filter(|(_, p)| *p).map(|(k, _)| k).collect()
 }
 
+impl AnalysisKind {
+    /// A solver whose database the simulation analyses of its load case read.
+    fn is_solver(self) -> bool {
+        matches!(
+            self,
+            AnalysisKind::Bem | AnalysisKind::Strip | AnalysisKind::Morison
+        )
+    }
+
+    /// Whether the analysis reads the load case's hydrodynamic database
+    /// (`[vessel] hydrodb`… or one a solver of the load case computed).
+    fn reads_database(self) -> bool {
+        use AnalysisKind::*;
+        match self {
+            SurgeSpectral | SurgeTime | Decay | Equilibrium | Stability | Simulate | StabilityMap => true,
+            Bem | Strip | Morison | Mooring => false,
+        }
+    }
+
+    fn table(self) -> String {
+        format!("[analysis.{}]", self.name())
+    }
+}
+
+/// The `[analysis.*]` tables of `kinds` that pass `keep`, as "[analysis.a] and [analysis.b]".
+fn tables_of(kinds: &[AnalysisKind], keep: fn(AnalysisKind) -> bool) -> String {
+    let names: Vec<String> = kinds.iter().filter(|k| keep(**k)).map(|k| k.table()).collect();
+    names.join(" and ")
+}
+
+/// What a solver gives back: its `summary.json` object and the database the
+/// simulation analyses of its load case read, or why it computes none.
+pub(crate) struct Solved {
+    pub summary: Value,
+    pub database: std::result::Result<HydroDb, String>,
+}
+
 /// What the analyses of one run share: the cache folder of computed
 /// databases, and the database each load case's solver produced, which the
 /// simulation analyses of that load case read (issue 13 §3).
@@ -83,7 +120,8 @@ pub fn requested(tables: &AnalysisTables) -> Vec<AnalysisKind> {
 pub struct Session {
     /// `.OUT.cache` beside the output folder (`crate::cache`); None: no cache.
     pub cache_dir: Option<PathBuf>,
-    /// Load case name → the database its `[analysis.bem]` computed.
+    /// Load case name → the database its solver (`[analysis.bem]`,
+    /// `[analysis.strip]` or `[analysis.morison]`) computed.
     databases: HashMap<String, HydroDb>,
 }
 
@@ -100,6 +138,57 @@ impl Session {
     pub fn database(&self, load_case: &LoadCase) -> Option<&HydroDb> {
         self.databases.get(&load_case.name)
     }
+
+    /// Keep the database of `solved` for the analyses of `load_case` that
+    /// read one; a solver that computes none while they need it is an error.
+    fn keep(
+        &mut self,
+        case: &Case,
+        load_case: &LoadCase,
+        kind: AnalysisKind,
+        solved: Solved,
+    ) -> Result<Value> {
+        let kinds = requested(&load_case.spec.analysis);
+        let readers = tables_of(&kinds, AnalysisKind::reads_database);
+        if readers.is_empty() {
+            return Ok(solved.summary);
+        }
+        match solved.database {
+            Ok(db) => {
+                self.databases.insert(load_case.name.clone(), db);
+                Ok(solved.summary)
+            }
+            Err(why) => Err(case.key_error(
+                load_case,
+                &format!("analysis.{}", kind.name()),
+                format!("computes no hydrodynamic database for {readers}: {why}"),
+            )),
+        }
+    }
+}
+
+/// One solver per load case whose simulations read its database: which one
+/// feeds them would be ambiguous.
+fn check_one_solver(case: &Case, load_case: &LoadCase) -> Result<()> {
+    let kinds = requested(&load_case.spec.analysis);
+    let solvers = tables_of(&kinds, AnalysisKind::is_solver);
+    let readers = tables_of(&kinds, AnalysisKind::reads_database);
+    if kinds.iter().filter(|k| k.is_solver()).count() > 1 && !readers.is_empty() {
+        return Err(case.key_error(
+            load_case,
+            "analysis",
+            format!(
+                "{solvers} both compute the hydrodynamic database that {readers} read: keep one solver in this \
+                 load case (put the other in a load case of its own)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The solver tables of `load_case`, e.g. "[analysis.strip]".
+fn solver_tables(load_case: &LoadCase) -> String {
+    tables_of(&requested(&load_case.spec.analysis), AnalysisKind::is_solver)
 }
 
 /// The database the SPM analyses of `load_case` read: the one `[vessel]`
@@ -110,26 +199,67 @@ pub(crate) fn database(
     load_case: &LoadCase,
     computed: Option<&HydroDb>,
 ) -> Result<Option<HydroDb>> {
-    let db = match (computed, spm::vessel_hydrodb(case, load_case)?) {
-        (Some(_), Some(_)) => return Err(case.key_error(
-            load_case,
-            "vessel",
-            "the case computes its hydrodynamic database ([analysis.bem]): leave out `hydrodb`, `wamit` and \
-             `capytaine`, or the [analysis.bem] table",
-        )),
+    let db = match (
+        computed,
+        spm::vessel_hydrodb(case, load_case, computed.is_some())?,
+    ) {
+        (Some(_), Some(_)) => {
+            let solver = solver_tables(load_case);
+            return Err(case.key_error(
+                load_case,
+                "vessel",
+                format!(
+                    "the case computes its hydrodynamic database ({solver}): leave out `hydrodb`, `wamit` and \
+                     `capytaine`, or the {solver} table"
+                ),
+            ));
+        }
         (Some(db), None) => Some(db.clone()),
         (None, db) => db,
     };
-    if let Some(db) = &db {
-        let water = build::water(case, load_case)?;
-        build::at(
-            case,
-            load_case,
-            "environment.water_depth_m",
-            moorsim_hydro::check_water_depth(db, water.depth),
-        )?;
+    let Some(mut db) = db else { return Ok(None) };
+    let water = build::water(case, load_case)?;
+    build::at(
+        case,
+        load_case,
+        "environment.water_depth_m",
+        moorsim_hydro::check_water_depth(&db, water.depth),
+    )?;
+    complete_surge_added_mass(case, load_case, &mut db)?;
+    Ok(Some(db))
+}
+
+/// A database without surge added mass (a₁₁ = 0 at low frequency: strip
+/// theory takes surge by Froude–Krylov only) takes `[vessel]
+/// surge_added_mass_kg` (a₁₁ is the same about every reference point);
+/// without that key it is an error naming it. The database's name says so.
+fn complete_surge_added_mass(case: &Case, load_case: &LoadCase, db: &mut HydroDb) -> Result<()> {
+    let low = db.added_mass_zero_frequency.or(db.added_mass.first().copied());
+    if low.is_none_or(|a| a[0][0] > 0.0) {
+        return Ok(()); // no added mass at all: the builders say so
     }
-    Ok(db)
+    let given = build::vessel(case, load_case)?.and_then(|v| v.surge_added_mass_kg);
+    let Some(a11) = given else {
+        return Err(case.key_error(
+            load_case,
+            "vessel.surge_added_mass_kg",
+            format!(
+                "is required: the hydrodynamic database `{}` has no surge added mass (a11 = 0 at its lowest \
+                 frequency; strip theory computes surge by Froude-Krylov only)",
+                db.name
+            ),
+        ));
+    };
+    let a11 = build::positive(case, load_case, "vessel.surge_added_mass_kg", a11)?;
+    for a in db
+        .added_mass
+        .iter_mut()
+        .chain(db.added_mass_zero_frequency.iter_mut())
+    {
+        a[0][0] = a11;
+    }
+    db.name = format!("{} (a11 from [vessel] surge_added_mass_kg)", db.name);
+    Ok(())
 }
 
 /// Run one analysis of one load case, writing its files into `dir`;
@@ -143,6 +273,9 @@ pub fn run(
     dir: &Path,
     session: &mut Session,
 ) -> Result<Value> {
+    if kind.is_solver() {
+        check_one_solver(case, load_case)?;
+    }
     let computed = session.database(load_case);
     match kind {
         AnalysisKind::SurgeSpectral => surge_spectral::run(case, load_case, dir, computed),
@@ -153,12 +286,17 @@ pub fn run(
         AnalysisKind::Simulate => spm::simulate(case, load_case, dir, computed),
         AnalysisKind::StabilityMap => spm::stability_map(case, load_case, dir, computed),
         AnalysisKind::Bem => {
-            let (summary, db) = bem::run(case, load_case, dir, session.cache_dir.as_deref())?;
-            session.databases.insert(load_case.name.clone(), db);
-            Ok(summary)
+            let solved = bem::run(case, load_case, dir, session.cache_dir.as_deref())?;
+            session.keep(case, load_case, kind, solved)
         }
-        AnalysisKind::Strip => strip::run(case, load_case, dir),
-        AnalysisKind::Morison => morison::run(case, load_case, dir),
+        AnalysisKind::Strip => {
+            let solved = strip::run(case, load_case, dir)?;
+            session.keep(case, load_case, kind, solved)
+        }
+        AnalysisKind::Morison => {
+            let solved = morison::run(case, load_case, dir)?;
+            session.keep(case, load_case, kind, solved)
+        }
         AnalysisKind::Mooring => mooring::run(case, load_case, dir),
     }
 }

@@ -237,7 +237,9 @@ fn dof_units(q: usize) -> &'static str {
     if q < 3 { "m_per_m" } else { "rad_per_m" }
 }
 
-pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
+/// Runs the solver; the database at the first regular-wave amplitude feeds
+/// the simulation analyses of the load case.
+pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<super::Solved> {
     let spec = lc
         .spec
         .analysis
@@ -402,6 +404,10 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
             }
         }
     }
+    let mut database = Err(
+        "the database is tabulated from regular waves: give `wave_amplitudes_m` (the first amplitude's drift is used)"
+            .to_string(),
+    );
     if !amplitudes.is_empty() {
         let mut header = vec![
             "heading_deg".to_string(),
@@ -447,6 +453,7 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         let db = hydro_db(&model, &lc.name, &omegas, &headings, &first);
         at(case, lc, KEY, db.validate())?;
         std::fs::write(dir.join("hydrodb.json"), at(case, lc, KEY, db.to_json())?)?;
+        database = Ok(db);
         // Plots: first heading, all amplitudes.
         let rao_series: Vec<(String, Vec<f64>)> = amplitudes
             .iter()
@@ -581,7 +588,7 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         None => Value::Null,
     };
 
-    Ok(json!({
+    let summary = json!({
         "structure": {
             "elements": n_elements,
             "displaced_volume_m3": hydrostatics.displaced_volume_m3,
@@ -616,7 +623,8 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
             "irregular": irregular_iter,
         },
         "time_domain": time_domain,
-    }))
+    });
+    Ok(super::Solved { summary, database })
 }
 
 fn dof_map(v: &[f64; 6]) -> Value {

@@ -64,8 +64,10 @@ pub(crate) enum Waves<'a> {
 
 /// The hydrodynamic database `[vessel]` names (`hydrodb`, `wamit` or
 /// `capytaine`, at most one), or `None`. Every SPM analysis asks for its
-/// database here and hands it to [`build_model`].
-pub(crate) fn vessel_hydrodb(case: &Case, lc: &LoadCase) -> Result<Option<HydroDb>> {
+/// database here and hands it to [`build_model`]. `computed`: a solver of
+/// the load case computed one, which `drift_method` and
+/// `centre_of_gravity_m` apply to.
+pub(crate) fn vessel_hydrodb(case: &Case, lc: &LoadCase, computed: bool) -> Result<Option<HydroDb>> {
     let Some(v) = lc.spec.vessel.as_ref() else {
         return Ok(None);
     };
@@ -80,8 +82,11 @@ pub(crate) fn vessel_hydrodb(case: &Case, lc: &LoadCase) -> Result<Option<HydroD
     let (key, path) = match given[..] {
         [] => {
             for (k, set) in [
-                ("drift_method", v.drift_method.is_some()),
-                ("centre_of_gravity_m", v.centre_of_gravity_m.is_some()),
+                ("drift_method", v.drift_method.is_some() && !computed),
+                (
+                    "centre_of_gravity_m",
+                    v.centre_of_gravity_m.is_some() && !computed,
+                ),
                 ("hydrodb_symmetry", v.hydrodb_symmetry.is_some()),
                 ("wamit_ulen_m", v.wamit_ulen_m.is_some()),
                 ("hydrodb_reference_point_m", v.hydrodb_reference_point_m.is_some()),
@@ -196,7 +201,7 @@ fn inputs_json(lc: &LoadCase, hydro: Option<&SpmHydroInputs>) -> Value {
             let v = lc.spec.vessel.as_ref();
             let file = v
                 .and_then(|v| v.hydrodb.clone().or(v.wamit.clone()).or(v.capytaine.clone()))
-                .unwrap_or_else(|| "computed in this case ([analysis.bem])".to_string());
+                .unwrap_or_else(|| format!("computed in this case ({})", super::solver_tables(lc)));
             json!({
                 "database": r.database,
                 "database_file": file,
@@ -422,6 +427,7 @@ fn drift_table(case: &Case, lc: &LoadCase, db: Option<&HydroDb>) -> Result<Drift
                 "the vessel's database gives the drift: leave out `qtf` (or the database)"
             ));
         }
+        refuse_surge_only_drift(case, lc, db, &h.report.drift_method)?;
         return Ok(DriftTable {
             qtf: h.drift.qtf.clone(),
             composition,
@@ -451,6 +457,36 @@ fn drift_table(case: &Case, lc: &LoadCase, db: Option<&HydroDb>) -> Result<Drift
         composition,
         hydro: None,
     })
+}
+
+/// The 3-DOF model needs sway and yaw drift: a table with surge drift only
+/// (strip theory's added resistance) would weathervane the vessel on
+/// nothing but surge; the error says where else to take the drift from.
+fn refuse_surge_only_drift(case: &Case, lc: &LoadCase, db: Option<&HydroDb>, method: &str) -> Result<()> {
+    let Some(table) = db.and_then(|db| db.mean_drift.iter().find(|t| t.method == method)) else {
+        return Ok(());
+    };
+    let values = table.values.iter().flatten();
+    let surge = values.clone().any(|v| v[0] != 0.0);
+    let sway_yaw = values.clone().any(|v| v[1] != 0.0 || v[5] != 0.0);
+    if surge && !sway_yaw {
+        let others: Vec<&str> = db
+            .into_iter()
+            .flat_map(|db| db.mean_drift.iter().map(|t| t.method.as_str()))
+            .filter(|m| *m != method)
+            .collect();
+        bail!(case.key_error(
+            lc,
+            "vessel",
+            format!(
+                "the database's `{method}` mean drift has surge only (no sway or yaw drift), which the single point \
+                 mooring analyses need: name another drift table with `drift_method` (present: {}), or take the \
+                 database from a 3-D solver ([analysis.bem], or `hydrodb`/`wamit`/`capytaine` in [vessel])",
+                if others.is_empty() { "none".to_string() } else { others.join(", ") }
+            )
+        ));
+    }
+    Ok(())
 }
 
 /// A database's drift must cover the wave spectrum (the error says how much energy lies outside).
@@ -758,9 +794,29 @@ pub(crate) fn build_model(
     at(case, lc, "mooring", b.build())
 }
 
+/// The preamble of every SPM analysis: the load case's database
+/// ([`super::database`]) and the model with the drift of `regular` (a
+/// regular wave, `key` its table) or of the irregular waves.
+fn model_of(
+    case: &Case,
+    lc: &LoadCase,
+    computed: Option<&HydroDb>,
+    regular: Option<&RegularWaveSpec>,
+    key: &str,
+) -> Result<(Option<HydroDb>, SpmModel)> {
+    let db = super::database(case, lc, computed)?;
+    let model = build_model(case, lc, &waves_for(lc, regular, key), db.as_ref())?;
+    Ok((db, model))
+}
+
+/// The summary's `vessel_inputs`: where the masses and the drift came from.
+fn vessel_inputs(case: &Case, lc: &LoadCase, db: Option<&HydroDb>) -> Result<Value> {
+    Ok(inputs_json(lc, hydro_inputs(case, lc, db)?.as_ref()))
+}
+
 /// The tanker of a CALM buoy case (issue 15): the model with the mean drift of any waves.
 pub(super) fn tanker_model(case: &Case, lc: &LoadCase) -> Result<SpmModel> {
-    let db = vessel_hydrodb(case, lc)?;
+    let db = vessel_hydrodb(case, lc, false)?;
     build_model(case, lc, &waves_for(lc, None, ""), db.as_ref())
 }
 
@@ -840,13 +896,7 @@ fn equilibrium_json(eq: &Equilibrium, st: &StabilityResult) -> Value {
 pub fn equilibrium(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -> Result<Value> {
     let spec = lc.spec.analysis.equilibrium.clone().unwrap_or_default();
     let key = "analysis.equilibrium.regular_wave";
-    let db = super::database(case, lc, computed)?;
-    let model = build_model(
-        case,
-        lc,
-        &waves_for(lc, spec.regular_wave.as_ref(), key),
-        db.as_ref(),
-    )?;
+    let (db, model) = model_of(case, lc, computed, spec.regular_wave.as_ref(), key)?;
     let eqs = equilibria(case, lc, &model, spec.scan_points.unwrap_or(360))?;
     let mut solutions = Vec::new();
     for (i, eq) in eqs.iter().enumerate() {
@@ -859,7 +909,7 @@ pub fn equilibrium(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&Hyd
     }
     let out = json!({
         "solutions": solutions,
-        "vessel_inputs": inputs_json(lc, hydro_inputs(case, lc, db.as_ref())?.as_ref()),
+        "vessel_inputs": vessel_inputs(case, lc, db.as_ref())?,
     });
     write_json(&dir.join("equilibrium.json"), &out)?;
     Ok(out)
@@ -880,13 +930,7 @@ fn principal(
 pub fn stability(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -> Result<Value> {
     let spec = lc.spec.analysis.stability.clone().unwrap_or_default();
     let key = "analysis.stability.regular_wave";
-    let db = super::database(case, lc, computed)?;
-    let model = build_model(
-        case,
-        lc,
-        &waves_for(lc, spec.regular_wave.as_ref(), key),
-        db.as_ref(),
-    )?;
+    let (db, model) = model_of(case, lc, computed, spec.regular_wave.as_ref(), key)?;
     let (eq, st) = principal(case, lc, &model, spec.scan_points.unwrap_or(360))?;
     let out = json!({
         "stable": st.stable(),
@@ -897,7 +941,7 @@ pub fn stability(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&Hydro
         "routh_stable": st.routh_stable,
         "characteristic_polynomial": st.characteristic,
         "equilibrium": equilibrium_json(&eq, &st),
-        "vessel_inputs": inputs_json(lc, hydro_inputs(case, lc, db.as_ref())?.as_ref()),
+        "vessel_inputs": vessel_inputs(case, lc, db.as_ref())?,
     });
     write_json(&dir.join("stability.json"), &out)?;
     Ok(out)
@@ -950,8 +994,7 @@ pub fn simulate(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroD
         .equilibrium
         .as_ref()
         .and_then(|e| e.regular_wave.as_ref()));
-    let db = super::database(case, lc, computed)?;
-    let mut model = build_model(case, lc, &waves_for(lc, regular, &rkey), db.as_ref())?;
+    let (db, mut model) = model_of(case, lc, computed, regular, &rkey)?;
     // The equilibrium (with the mean drift) and the wind + current verdict.
     let (eq, _) = principal(case, lc, &model, 360)?;
     let mut drift_used = "none";
@@ -1156,7 +1199,7 @@ pub fn simulate(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroD
         "static_hawser_tension_n": eq.lines.iter().fold(0.0, |sum, l| sum + l.tension_n),
         "equilibrium_heading_deg": eq.heading_rad.to_degrees(),
         "integrator_steps": rec.steps,
-        "vessel_inputs": inputs_json(lc, hydro_inputs(case, lc, db.as_ref())?.as_ref()),
+        "vessel_inputs": vessel_inputs(case, lc, db.as_ref())?,
     }))
 }
 
@@ -1341,8 +1384,7 @@ pub fn stability_map(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&H
                 None => bail!(case.key_error(lc, "vessel", "loading_conditions needs a [vessel] file")),
             }
         }
-        let db = super::database(case, &this, computed)?;
-        let base = build_model(case, &this, &waves_for(&this, None, key), db.as_ref())?;
+        let (_, base) = model_of(case, &this, computed, None, key)?;
         for a in [x_axis, y_axis] {
             if let Some((k, msg)) = a.missing(&base) {
                 bail!(case.key_error(lc, k, msg));

@@ -78,7 +78,9 @@ fn hull(case: &Case, lc: &LoadCase) -> Result<(Hull, f64)> {
     Ok((hull, draft))
 }
 
-pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
+/// Runs the solver; the zero-speed database (a moored vessel's) feeds the
+/// simulation analyses of the load case.
+pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<super::Solved> {
     let spec = lc
         .spec
         .analysis
@@ -520,5 +522,13 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path) -> Result<Value> {
         "low_encounter_frequency_clamped": results.iter().any(|r| r.clamped_low_encounter),
     });
     write_json(&dir.join("strip_summary.json"), &summary)?;
-    Ok(summary)
+    let database = results
+        .into_iter()
+        .find(|r| r.speed_m_s == 0.0)
+        .map(|r| r.db)
+        .ok_or_else(|| {
+            "the simulations read the zero-speed database: add 0 to `speeds_m_s` (or `froude_numbers`)"
+                .to_string()
+        });
+    Ok(super::Solved { summary, database })
 }

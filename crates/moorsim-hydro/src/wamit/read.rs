@@ -355,7 +355,10 @@ enum Parsed {
 /// file and line.
 fn for_each_row(name: &str, text: &str, mut f: impl FnMut(usize, &[f64]) -> Result<()>) -> Result<()> {
     let mut buf = [0.0; 9];
-    for (n, line) in text.as_bytes().split(|&b| b == b'\n').enumerate() {
+    // `str::split` with a char finds the line ends by memchr, many bytes at a
+    // time (a byte-by-byte split was a third of the row loop's time).
+    for (n, line) in text.split('\n').enumerate() {
+        let line = line.as_bytes();
         let mut count = 0usize;
         let mut i = 0;
         while i < line.len() {
@@ -695,7 +698,13 @@ fn find(axis: &[f64], x: f64) -> Option<usize> {
     (i < axis.len() && (axis[i] - x).abs() <= tol).then_some(i)
 }
 
+/// The distinct values of `v` (within 1e-9 relative, the smallest of a
+/// cluster kept), ascending. The files list each frequency (and heading) on
+/// many consecutive rows: dropping exact repeats first leaves the sort a few
+/// values (the result is the same: a repeat of a kept or dropped value is
+/// dropped either way).
 fn unique_sorted(mut v: Vec<f64>) -> Vec<f64> {
+    v.dedup();
     v.sort_by(f64::total_cmp);
     v.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * b.abs().max(1.0));
     v
@@ -804,8 +813,21 @@ fn heading_table(
     let axis: Vec<f64> = omega.iter().map(|w| w.0).collect();
     let mut t = HeadingFrequencyTable::zeros(headings.len(), axis.len());
     let mut seen = vec![false; headings.len() * axis.len()];
+    // Consecutive rows mostly repeat ω and β: reuse the last look-up when the
+    // value is the same (bit for bit), so the result is `find`'s.
+    let mut last_w = (f64::NAN, None);
+    let mut last_b = (f64::NAN, None);
+    let cached = |last: &mut (f64, Option<usize>), axis: &[f64], x: f64| {
+        if last.0.to_bits() != x.to_bits() {
+            *last = (x, find(axis, x));
+        }
+        last.1
+    };
     for r in rows {
-        let (Some(iw), Some(ib)) = (find(&axis, r.omega), find(headings, r.beta)) else {
+        let (Some(iw), Some(ib)) = (
+            cached(&mut last_w, &axis, r.omega),
+            cached(&mut last_b, headings, r.beta),
+        ) else {
             return Err(Error::table(
                 name,
                 Some(r.line),

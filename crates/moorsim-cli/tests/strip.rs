@@ -305,7 +305,8 @@ fn the_strip_database_feeds_the_surge_analysis() {
     assert_eq!(common::num(&v["a11_kg"]), a11);
     let drift = common::num(&lc["surge_spectral"]["mean_drift_force_n"]);
     let sigma = common::num(&lc["surge_spectral"]["sigma_m"]);
-    assert!(drift > 0.0 && sigma > 0.0, "{drift} {sigma}");
+    // Head seas travel towards −x (direction 180°): the added resistance pushes the hull aft.
+    assert!(drift < 0.0 && sigma > 0.0, "{drift} {sigma}");
     // The same analysis from the file the strip solver wrote.
     let base = if out.join("hydrodb_speed_0.json").exists() {
         out.clone()
@@ -319,7 +320,10 @@ fn the_strip_database_feeds_the_surge_analysis() {
     let lc2 = &summary(&out2)["load_cases"][0]["surge_spectral"];
     let drift2 = common::num(&lc2["mean_drift_force_n"]);
     let sigma2 = common::num(&lc2["sigma_m"]);
-    assert!((drift2 - drift).abs() <= 1e-12 * drift, "{drift2} vs {drift}");
+    assert!(
+        (drift2 - drift).abs() <= 1e-12 * drift.abs(),
+        "{drift2} vs {drift}"
+    );
     assert!((sigma2 - sigma).abs() <= 1e-12 * sigma, "{sigma2} vs {sigma}");
 }
 

@@ -305,7 +305,7 @@ pub fn run(
     dir: &Path,
     cache_dir: Option<&Path>,
     shared: &SharedDatabases,
-) -> Result<(Value, HydroDb)> {
+) -> Result<super::Solved> {
     let spec = lc
         .spec
         .analysis
@@ -367,7 +367,10 @@ pub fn run(
     };
     db.name = lc.name.clone();
     write_files(case, lc, spec, dir, &db, &summary)?;
-    Ok((summary, db))
+    Ok(super::Solved {
+        summary,
+        database: Ok(db),
+    })
 }
 
 /// The cache payload: `{"summary": …, "hydrodb": …}`.

@@ -308,6 +308,15 @@ fn estimate(case: &Case, lc: &LoadCase, kind: AnalysisKind) -> Result<Estimate> 
         AnalysisKind::Bem => bem(case, lc)?,
         AnalysisKind::Strip => strip(case, lc)?,
         AnalysisKind::Morison => morison(case, lc)?,
+        AnalysisKind::Cummins => {
+            // Every integration step is kept (the point accelerations), then decimated.
+            let s = a.cummins.as_ref().expect("requested");
+            let dt = s
+                .time_step_s
+                .unwrap_or(moorsim_sim::cummins::post::DEFAULT_TIME_STEP_S);
+            let (d, k) = ("analysis.cummins.duration_s", "analysis.cummins.time_step_s");
+            time_record(d, s.duration_s, k, dt, dt)?
+        }
         AnalysisKind::Mooring => {
             let s = a.mooring.as_ref().expect("requested");
             match s.duration_s {

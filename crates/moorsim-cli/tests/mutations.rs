@@ -79,7 +79,7 @@ fn reduce(root: &mut toml::Table) {
     // A panel method that feeds the case's single point mooring analyses
     // (spm-tanker-from-hull) keeps what they read: far-field drift over the
     // spectrum's band (every fourth frequency).
-    let feeds_spm = ["equilibrium", "stability", "simulate", "stability_map"]
+    let feeds_spm = ["equilibrium", "stability", "simulate", "stability_map", "cummins"]
         .iter()
         .any(|k| analysis.contains_key(*k));
     for (name, table) in analysis.iter_mut() {
@@ -106,6 +106,10 @@ fn reduce(root: &mut toml::Table) {
                 }
                 t.insert("drift".into(), toml::Value::Array(vec![]));
                 t.insert("limits".into(), toml::Value::Boolean(false));
+            }
+            "cummins" => {
+                cap_float(t, "duration_s", 600.0);
+                cap_float(t, "transient_s", 100.0);
             }
             "strip" => cap_int(t, "omega_count", 3),
             "morison" => {

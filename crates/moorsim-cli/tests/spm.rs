@@ -328,3 +328,125 @@ fn spm_tanker_example_environments_and_reproducibility() {
     let b = std::fs::read(again.join("env1/simulation.csv")).unwrap();
     assert!(a == b, "same seed, same record");
 }
+
+// ---- [analysis.cummins] (issue 16): the 6-DOF time domain through the case file ----
+
+/// The panel-method box barge of the library's Cummins tests (infinite
+/// depth, RAO, excitation, A, B, A∞): a case around it in a fresh folder.
+fn cummins_case(name: &str, analysis: &str) -> (bool, String, PathBuf) {
+    let db = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../moorsim-sim/tests/data/cummins/box-barge-cummins.hydrodb.json");
+    let text = format!(
+        "title = \"t\"\n[vessel]\nhydrodb = \"{}\"\n[environment]\nwater_depth_m = \"infinite\"\n{analysis}",
+        db.display()
+    );
+    run_case(&format!("cummins-{name}"), &text)
+}
+
+/// Regular waves, no mooring, no drag: the steady amplitude of heave and
+/// pitch (head seas, ω = 0.6 and 0.8 rad/s) and of heave and sway (beam
+/// seas, ω = 0.7 rad/s) from the case's 6-DOF run equal the database's RAO
+/// at G (the panel method's frequency-domain solution, moved to G here)
+/// within 1 % (issue 16 §2; the time-domain error sources — RK4 at 0.1 s,
+/// < 1e-5 at these periods; the state-space fit of K, R² ≥ 0.99999 — are
+/// well below it; the fit is over the whole periods after 300 s, when the
+/// radiation-damped transient has decayed below 1e-3 of the response). The
+/// wave is 1 mm high so that the free sway drift the ramp leaves moves the
+/// wave phase at the body by < 0.01 deg (1 m wave: 22 deg in beam seas).
+/// Three 10-minute runs at 0.1 s: ≈ 10 s CPU in the test profile, the
+/// check issue 16 §2 asks for through the case file.
+#[test]
+fn cummins_regular_wave_amplitude_is_the_rao() {
+    use moorsim_hydro::{HydroDb, move_reference_point};
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../moorsim-sim/tests/data/cummins/box-barge-cummins.hydrodb.json");
+    let db = HydroDb::from_json(&std::fs::read_to_string(&path).unwrap(), "db").unwrap();
+    let cog = moorsim_sim::cummins::model::centre_of_gravity(&db.mass_matrix).unwrap();
+    let g = move_reference_point(&db, cog).unwrap();
+    let rao = g.rao.as_ref().unwrap();
+    for (omega, heading, dofs) in [
+        (0.6, 180.0, [2usize, 4]),
+        (0.8, 180.0, [2, 4]),
+        (0.7, 90.0, [2, 1]),
+    ] {
+        let analysis = format!(
+            "[analysis.cummins]\nduration_s = 600.0\ntransient_s = 300.0\ntime_step_s = 0.1\noutput_step_s = 0.1\n\
+             regular_wave = {{ amplitude_m = 0.001, omega_rad_s = {omega}, direction_deg = {heading} }}\n"
+        );
+        let (ok, msg, out) = cummins_case(&format!("rao-{heading}-{omega}"), &analysis);
+        assert!(ok, "{msg}");
+        let s = summary(&out);
+        let resp = &s["load_cases"][0]["cummins"]["regular_wave_response"]["response"];
+        let h = g.heading_index(heading).unwrap();
+        let w = g
+            .omega_rad_s
+            .iter()
+            .position(|x| (x - omega).abs() < 1e-9)
+            .unwrap();
+        for dof in dofs {
+            let got = resp[dof]["amplitude_per_m"].as_f64().unwrap();
+            let want = rao.values[h][w][dof].norm();
+            println!(
+                "heading {heading} ω {omega} dof {dof}: 6-DOF {got:.5e} (phase {:.2} deg), RAO {want:.5e} (phase {:.2} deg), {:+.3} %",
+                resp[dof]["phase_deg"].as_f64().unwrap(),
+                rao.values[h][w][dof].arg().to_degrees(),
+                100.0 * (got / want - 1.0)
+            );
+            assert!(
+                (got / want - 1.0).abs() < 0.01,
+                "heading {heading} ω {omega} dof {dof}"
+            );
+        }
+    }
+}
+
+/// A misspelt key of `[analysis.cummins]` and a bad value are errors that
+/// name the key.
+#[test]
+fn cummins_bad_key_and_value_are_located_errors() {
+    let (ok, msg, _) = cummins_case(
+        "badkey",
+        "[analysis.cummins]\nduration_s = 600.0\ntime_stepp_s = 0.1\n",
+    );
+    assert!(!ok);
+    assert!(
+        msg.contains("time_stepp_s") && msg.contains("analysis.cummins"),
+        "{msg}"
+    );
+    let (ok, msg, _) = cummins_case(
+        "badvalue",
+        "[analysis.cummins]\nduration_s = 600.0\ntime_step_s = 0.2\noutput_step_s = 0.3\n",
+    );
+    assert!(!ok);
+    assert!(msg.contains("analysis.cummins.output_step_s"), "{msg}");
+}
+
+/// The same seed gives the same numbers (motions, LF/WF split, spectra),
+/// another seed others; an irregular head sea with slow drift on the
+/// unmoored box barge (15 minutes).
+#[test]
+fn cummins_same_seed_same_numbers() {
+    let analysis = |seed: u64| {
+        format!(
+            "[environment.waves]\nspectrum = \"pierson-moskowitz\"\nhs_m = 3.0\ntp_s = 9.0\ndirection_deg = 180.0\n\
+             [environment.waves.synthesis]\ncomponents = 100\nseed = 3\n\
+             [analysis.cummins]\nduration_s = 900.0\ntransient_s = 300.0\nseeds = [{seed}]\n\
+             points = [{{ name = \"bow\", x_m = 40.0, y_m = 0.0, z_m = 5.0 }}]\n"
+        )
+    };
+    let run = |name: &str, seed: u64| {
+        let (ok, msg, out) = cummins_case(name, &analysis(seed));
+        assert!(ok, "{msg}");
+        let s = summary(&out);
+        for f in ["motions.csv", "motions_lf_wf.csv", "point_bow.csv", "spectra.csv"] {
+            // The folder of a case without load cases is named after the file.
+            assert!(out.join(format!("cummins-{name}")).join(f).exists(), "{f}");
+        }
+        s["load_cases"][0]["cummins"].clone()
+    };
+    let (a, b, c) = (run("seed-a", 7), run("seed-b", 7), run("seed-c", 8));
+    assert_eq!(a, b);
+    assert_ne!(a["motions"], c["motions"]);
+    let heave = a["motions"]["heave_m"]["sigma"].as_f64().unwrap();
+    assert!(heave > 0.0, "{a}");
+}

@@ -3,6 +3,7 @@
 
 mod bem;
 mod build;
+mod cummins;
 mod decay;
 mod mooring;
 mod morison;
@@ -35,6 +36,7 @@ pub enum AnalysisKind {
     Strip,
     Morison,
     Mooring,
+    Cummins,
 }
 
 impl AnalysisKind {
@@ -52,6 +54,7 @@ impl AnalysisKind {
             AnalysisKind::Strip => "strip",
             AnalysisKind::Morison => "morison",
             AnalysisKind::Mooring => "mooring",
+            AnalysisKind::Cummins => "cummins",
         }
     }
 }
@@ -72,6 +75,7 @@ pub fn requested(tables: &AnalysisTables) -> Vec<AnalysisKind> {
         (Simulate, tables.simulate.is_some()),
         (StabilityMap, tables.stability_map.is_some()),
         (Mooring, tables.mooring.is_some()),
+        (Cummins, tables.cummins.is_some()),
     ];
     present.into_iter().filter(|(_, p)| *p).map(|(k, _)| k).collect()
 }
@@ -160,5 +164,6 @@ pub fn run(
         AnalysisKind::Strip => strip::run(case, load_case, dir),
         AnalysisKind::Morison => morison::run(case, load_case, dir),
         AnalysisKind::Mooring => mooring::run(case, load_case, dir),
+        AnalysisKind::Cummins => cummins::run(case, load_case, dir, computed),
     }
 }

@@ -401,13 +401,13 @@ fn mooring_elements(
 
 /// The diagonal drift QTF and its composition: the vessel's database's
 /// (`[vessel] hydrodb`…) or `[drift] qtf`, not both.
-struct DriftTable {
-    qtf: DiagonalQtf,
-    composition: QtfComposition,
+pub(crate) struct DriftTable {
+    pub(crate) qtf: DiagonalQtf,
+    pub(crate) composition: QtfComposition,
     hydro: Option<SpmHydroInputs>,
 }
 
-fn drift_table(case: &Case, lc: &LoadCase, db: Option<&HydroDb>) -> Result<DriftTable> {
+pub(crate) fn drift_table(case: &Case, lc: &LoadCase, db: Option<&HydroDb>) -> Result<DriftTable> {
     let spec = lc.spec.drift.as_ref();
     let composition = match spec.map_or(CompositionSpec::MeanFrequency, |s| s.composition) {
         CompositionSpec::Newman => QtfComposition::Newman,
@@ -454,7 +454,7 @@ fn drift_table(case: &Case, lc: &LoadCase, db: Option<&HydroDb>) -> Result<Drift
 }
 
 /// A database's drift must cover the wave spectrum (the error says how much energy lies outside).
-fn check_coverage(case: &Case, lc: &LoadCase, drift: &DriftTable) -> Result<()> {
+pub(crate) fn check_coverage(case: &Case, lc: &LoadCase, drift: &DriftTable) -> Result<()> {
     if let Some(h) = &drift.hydro {
         let waves = build::waves_spec(case, lc, "the drift loads")?;
         let spectrum = build::spectrum(case, lc, waves)?;

@@ -6,6 +6,7 @@ mod either;
 pub mod locate;
 pub mod schema;
 pub mod schema_bem;
+pub mod schema_cummins;
 pub mod schema_mooring;
 pub mod schema_morison;
 pub mod schema_spm;

@@ -336,6 +336,7 @@ pub struct AnalysisTables {
     pub strip: Option<StripSpec>,
     pub morison: Option<MorisonSpec>,
     pub mooring: Option<super::schema_mooring::MooringAnalysisSpec>,
+    pub cummins: Option<super::schema_cummins::CumminsSpec>,
 }
 
 /// `[analysis.surge_spectral]`: low-frequency surge in the frequency domain.

@@ -13,12 +13,15 @@
 //! * [`line_table`]: tabulated catenary lines (bicubic Hermite) for the
 //!   turret's lines in the time domain.
 //! * [`simulation`]: RK4 integration with state-space or direct convolution.
+//! * [`post`]: the defaults of a 6-DOF analysis, the LF/WF split,
+//!   harmonic fits and point kinematics of a record.
 //! * [`extremes`]: peaks and the most probable maximum (Rayleigh,
 //!   Weibull, Gumbel over seeds).
 
 pub mod extremes;
 pub mod line_table;
 pub mod model;
+pub mod post;
 pub mod retardation;
 pub mod simulation;
 pub mod state_space;

@@ -334,6 +334,12 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -
     if let Some(m) = spec.memory_s {
         options.retardation.memory_s = positive(case, lc, &key("memory_s"), m)?;
     }
+    // The fit tries orders 2, 4, … up to its max_order and needs two more
+    // frequencies than poles: bound it by the database (the library's
+    // `fit_pair` stops with an error at the first order the data cannot
+    // carry instead of keeping the best order fitted so far).
+    let carried = db.omega_rad_s.len().saturating_sub(2) & !1;
+    options.fit.max_order = options.fit.max_order.min(carried.max(2));
     let mut model = at(case, lc, KEY, CumminsModel::from_db(&db, options))?;
     model.memory = match spec.memory.unwrap_or(MemorySpec::StateSpace) {
         MemorySpec::StateSpace => MemoryMethod::StateSpace,
@@ -475,12 +481,9 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -
     motion_plots(lc, dir, &t, &dofs)?;
     // Statistics per DOF and seed; Gumbel over seeds.
     let mut motions = serde_json::Map::new();
-    for k in 0..6 {
-        let per_seed: Vec<Value> = runs
-            .iter()
-            .map(|r| stats(DOF_NAMES[k], &r.dof(k)[r.start..]))
-            .collect();
-        motions.insert(DOF_NAMES[k].to_string(), over_seeds(&seeds, per_seed));
+    for (k, name) in DOF_NAMES.iter().enumerate() {
+        let per_seed: Vec<Value> = runs.iter().map(|r| stats(name, &r.dof(k)[r.start..])).collect();
+        motions.insert(name.to_string(), over_seeds(&seeds, per_seed));
     }
     let points = write_points(case, lc, dir, &spec, first)?;
     let tensions = write_tensions(dir, &names, &model, &runs, &seeds, &t)?;
@@ -848,11 +851,11 @@ fn regular_response(run: &Run, omega: f64, amplitude: f64, transient: f64, durat
     let n = (n_periods * period / dt).round() as usize;
     let start = run.record.eta.len() - 1 - n;
     let mut out = Vec::new();
-    for k in 0..6 {
+    for (k, name) in DOF_NAMES.iter().enumerate() {
         let x = run.record.dof(k);
         let z =
             harmonic_fit(&x[start..start + n], dt, start as f64 * dt, omega).map_err(anyhow::Error::from)?;
-        out.push(json!({ "dof": DOF_NAMES[k], "amplitude_per_m": z.norm() / amplitude, "phase_deg": z.arg().to_degrees() }));
+        out.push(json!({ "dof": name, "amplitude_per_m": z.norm() / amplitude, "phase_deg": z.arg().to_degrees() }));
     }
     Ok(
         json!({ "omega_rad_s": omega, "amplitude_m": amplitude, "periods_fitted": n_periods, "response": out }),

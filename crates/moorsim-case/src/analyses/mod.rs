@@ -3,6 +3,7 @@
 
 mod bem;
 mod build;
+mod cummins;
 mod decay;
 mod mooring;
 mod morison;
@@ -40,6 +41,7 @@ pub enum AnalysisKind {
     Strip,
     Morison,
     Mooring,
+    Cummins,
 }
 
 impl AnalysisKind {
@@ -57,6 +59,7 @@ impl AnalysisKind {
             AnalysisKind::Strip => "strip",
             AnalysisKind::Morison => "morison",
             AnalysisKind::Mooring => "mooring",
+            AnalysisKind::Cummins => "cummins",
         }
     }
 }
@@ -77,6 +80,7 @@ pub fn requested(tables: &AnalysisTables) -> Vec<AnalysisKind> {
         (Simulate, tables.simulate.is_some()),
         (StabilityMap, tables.stability_map.is_some()),
         (Mooring, tables.mooring.is_some()),
+        (Cummins, tables.cummins.is_some()),
     ];
     present.into_iter().filter(|(_, p)| *p).map(|(k, _)| k).collect()
 }
@@ -312,5 +316,6 @@ pub fn run(
             session.keep(case, load_case, kind, solved)
         }
         AnalysisKind::Mooring => mooring::run(case, load_case, dir),
+        AnalysisKind::Cummins => cummins::run(case, load_case, dir, computed),
     }
 }

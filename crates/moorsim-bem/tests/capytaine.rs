@@ -25,7 +25,7 @@ use moorsim_mesh::generators::hemisphere;
 
 use moorsim_bem::solver::Formulation;
 
-mod common;
+use crate::common;
 
 fn reference(text: &str) -> serde_json::Value {
     serde_json::from_str(text).expect("reference json")

@@ -14,7 +14,7 @@ use moorsim_bem::control_surface::ControlSurface;
 use moorsim_bem::{BemBody, SolverSettings};
 use moorsim_core::{Water, WaterDepth};
 
-mod common;
+use crate::common;
 
 const RHO: f64 = 1025.0;
 const G: f64 = 9.81;

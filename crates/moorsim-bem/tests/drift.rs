@@ -6,7 +6,7 @@ use moorsim_bem::{BemBody, SolverSettings};
 use moorsim_core::{Water, WaterDepth};
 use num_complex::Complex64 as C;
 
-mod common;
+use crate::common;
 
 const RHO: f64 = 1025.0;
 const G: f64 = 9.81;

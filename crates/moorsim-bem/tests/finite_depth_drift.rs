@@ -20,7 +20,7 @@ use moorsim_mesh::generators::{hemisphere, vertical_cylinder};
 use num_complex::Complex64 as C;
 use std::f64::consts::PI;
 
-mod common;
+use crate::common;
 
 const RHO: f64 = 1025.0;
 const G: f64 = 9.81;

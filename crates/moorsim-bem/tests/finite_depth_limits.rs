@@ -12,7 +12,7 @@ use moorsim_core::{Water, WaterDepth};
 use moorsim_mesh::generators::{hemisphere, sphere};
 use std::f64::consts::PI;
 
-mod common;
+use crate::common;
 
 const RHO: f64 = 1025.0;
 const G: f64 = 9.81;

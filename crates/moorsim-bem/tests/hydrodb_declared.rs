@@ -11,7 +11,7 @@ use moorsim_hydro::BodySymmetry;
 use moorsim_mesh::generators::hemisphere;
 use std::f64::consts::PI;
 
-mod common;
+use crate::common;
 
 const RHO: f64 = 1025.0;
 const G: f64 = 9.81;

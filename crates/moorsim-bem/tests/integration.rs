@@ -4,6 +4,9 @@
 //! `cargo test -p moorsim-bem --test integration -- FILE::`. A new test file is
 //! listed here (the crate's Cargo.toml sets `autotests = false`).
 
+/// Helpers shared by the files (each takes it with `use crate::common;`).
+mod common;
+
 #[path = "capytaine.rs"]
 mod capytaine;
 #[path = "control_surface.rs"]

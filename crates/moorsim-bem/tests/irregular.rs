@@ -11,7 +11,7 @@ use moorsim_bem::{BemBody, SolverSettings};
 use moorsim_core::{Water, WaterDepth};
 use moorsim_mesh::generators::box_barge;
 
-mod common;
+use crate::common;
 
 const RHO: f64 = 1025.0;
 const G: f64 = 9.81;

@@ -11,7 +11,7 @@ use moorsim_bem::solver::{Formulation, FreeSurface, SolverSettings, assemble};
 use moorsim_mesh::generators::hemisphere;
 use num_complex::Complex64 as C;
 
-mod common;
+use crate::common;
 
 fn max_abs(m: &Mat<C>) -> f64 {
     let mut s: f64 = 0.0;

@@ -141,7 +141,7 @@ mod tests {
         );
         for (k, v) in [
             ("environment.water_depth_m", toml::Value::Float(20.0)),
-            ("body.mesh.panels_around", toml::Value::Integer(10)),
+            ("body.mesh.panels_around", toml::Value::Integer(12)),
         ] {
             assert_ne!(SharedDatabases::keys_of(&with(&case, k, v)).unwrap(), keys, "{k}");
         }

@@ -2,7 +2,7 @@
 //! Hulme (1982), the summary keys of issue 4 §3, the output files, and clear
 //! errors for bad input.
 
-mod common;
+use crate::common;
 
 use std::path::PathBuf;
 use std::process::Output;

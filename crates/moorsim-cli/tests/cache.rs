@@ -4,7 +4,7 @@
 //! entry is recomputed rather than trusted, and the results are the same
 //! bytes with and without the cache.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::Output;

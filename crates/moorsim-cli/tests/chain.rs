@@ -4,7 +4,7 @@
 //! back with `[vessel] hydrodb = …`): the seam changes nothing, so the two
 //! agree to the last digit; and a rerun takes the database from the cache.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

@@ -2,7 +2,7 @@
 //! bundled examples reproduce the thesis' numbers, and bad input gives a
 //! clear error naming the file, line and key, with no output left behind.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

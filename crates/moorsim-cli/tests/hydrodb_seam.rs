@@ -5,7 +5,7 @@
 //! for byte (the database holds the same numbers about G, so nothing is
 //! recomputed). 40 min simulated instead of 2 h to keep the test short.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

@@ -2,7 +2,7 @@
 //! results against the library checks they rest on, and errors that name
 //! the line and the key.
 
-mod common;
+use crate::common;
 
 use common::{examples_dir, load_case, moorsim, num, run_example, scratch, text};
 

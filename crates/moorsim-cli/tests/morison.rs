@@ -2,7 +2,7 @@
 //! bundled examples run and give the seed's orders of magnitude, the summary
 //! layout is as documented, bad input names the key.
 
-mod common;
+use crate::common;
 
 use common::{load_case as lc, moorsim, scratch};
 use serde_json::Value;

@@ -10,7 +10,7 @@
 //! `MOORSIM_MUTATIONS_PER_EXAMPLE` (default 8) sets how many variants each
 //! example gets; the campaign in docs/validation/robustness.md used 60.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};

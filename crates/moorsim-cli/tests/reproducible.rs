@@ -1,18 +1,26 @@
 //! Issue 12 §5: `summary.json` is the same, byte for byte, on every run and
 //! thread count, for every bundled example.
 
-mod common;
+use crate::common;
 
 use std::process::Command;
 
 use common::{scratch, text};
 
-fn summary_bytes(name: &str, threads: &str, out: &std::path::Path) -> Vec<u8> {
-    let o = Command::new(env!("CARGO_BIN_EXE_moorsim"))
+/// Start `moorsim run --example NAME` with `threads` rayon threads into `out`.
+fn start(name: &str, threads: &str, out: &std::path::Path) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_moorsim"))
         .args(["run", "--example", name, "--out", out.to_str().unwrap()])
         .env("RAYON_NUM_THREADS", threads)
-        .output()
-        .unwrap();
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+/// Wait for a run started by [`start`]; its `summary.json`.
+fn summary_bytes(child: std::process::Child, name: &str, threads: &str, out: &std::path::Path) -> Vec<u8> {
+    let o = child.wait_with_output().unwrap();
     assert!(o.status.success(), "{name} with {threads} threads: {}", text(&o));
     std::fs::read(out.join("summary.json")).unwrap()
 }
@@ -31,8 +39,12 @@ fn every_example_gives_the_same_summary_on_one_and_two_threads() {
     assert!(names.len() >= 19, "{names:?}");
     let mut differ = Vec::new();
     for name in &names {
-        let one = summary_bytes(name, "1", &dir.join(format!("{name}-1")));
-        let two = summary_bytes(name, "2", &dir.join(format!("{name}-2")));
+        // The two runs side by side: most examples are serial simulations,
+        // so on two cores this halves the test's time.
+        let (out_one, out_two) = (dir.join(format!("{name}-1")), dir.join(format!("{name}-2")));
+        let (run_one, run_two) = (start(name, "1", &out_one), start(name, "2", &out_two));
+        let one = summary_bytes(run_one, name, "1", &out_one);
+        let two = summary_bytes(run_two, name, "2", &out_two);
         if one != two {
             differ.push(name.clone());
         }

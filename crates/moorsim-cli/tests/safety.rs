@@ -2,7 +2,7 @@
 //! could run before computing, cleans up after interruptions, and is never
 //! silent when its output is not a terminal.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};

@@ -1,6 +1,6 @@
 //! End-to-end tests of the single point moored tanker analyses (issue 3).
 
-mod common;
+use crate::common;
 
 use std::path::PathBuf;
 

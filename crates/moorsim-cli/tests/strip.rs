@@ -1,6 +1,6 @@
 //! End-to-end tests of `[analysis.strip]`.
 
-mod common;
+use crate::common;
 
 use std::path::PathBuf;
 

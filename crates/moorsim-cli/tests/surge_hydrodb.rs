@@ -5,7 +5,7 @@
 //! through the same interpolants); a database computed in the case by
 //! `[analysis.bem]` feeds `[analysis.surge_spectral]`; key errors are named.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

@@ -285,13 +285,21 @@ impl Run {
     }
 }
 
-pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -> Result<Value> {
-    let spec = lc
-        .spec
-        .analysis
-        .cummins
-        .clone()
-        .expect("dispatched only when present");
+/// The time grid of `[analysis.cummins]`: integration step, output step
+/// (a whole multiple of it), transient left out of the statistics, load ramp
+/// and the LF/WF split frequency.
+struct Steps {
+    duration_s: f64,
+    dt_s: f64,
+    out_dt_s: f64,
+    /// Output sample spacing in integration steps.
+    every: usize,
+    transient_s: f64,
+    ramp_s: f64,
+    split_rad_s: f64,
+}
+
+fn steps(case: &Case, lc: &LoadCase, spec: &CumminsSpec) -> Result<Steps> {
     let duration = positive(case, lc, &key("duration_s"), spec.duration_s)?;
     let dt = positive(
         case,
@@ -323,49 +331,59 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -
     if transient >= duration {
         bail!(case.key_error(lc, &key("transient_s"), "must be less than duration_s"));
     }
-    let db = super::database(case, lc, computed)?.ok_or_else(|| {
-        case.key_error(
+    Ok(Steps {
+        duration_s: duration,
+        dt_s: dt,
+        out_dt_s: out_dt,
+        every,
+        transient_s: transient,
+        ramp_s: non_negative(
+            case,
             lc,
-            KEY,
-            "needs the vessel's hydrodynamic database: [vessel] hydrodb, wamit or capytaine, or an [analysis.bem] of this load case",
-        )
-    })?;
+            &key("ramp_s"),
+            spec.ramp_s.unwrap_or(post::DEFAULT_RAMP_S),
+        )?,
+        split_rad_s: positive(
+            case,
+            lc,
+            &key("split_rad_s"),
+            spec.split_rad_s.unwrap_or(post::DEFAULT_SPLIT_RAD_S),
+        )?,
+    })
+}
+
+/// The Cummins model of the database `db` with the case's memory, damping
+/// and mooring, the database moved to G, the initial pose and the mooring
+/// element names.
+fn model(
+    case: &Case,
+    lc: &LoadCase,
+    spec: &CumminsSpec,
+    db: &HydroDb,
+) -> Result<(CumminsModel, HydroDb, [f64; 6], Vec<String>)> {
     let mut options = CumminsOptions::default();
     if let Some(m) = spec.memory_s {
         options.retardation.memory_s = positive(case, lc, &key("memory_s"), m)?;
     }
     // The fit tries orders 2, 4, … up to its max_order and needs two more
-    // frequencies than poles: bound it by the database (the library's
-    // `fit_pair` stops with an error at the first order the data cannot
-    // carry instead of keeping the best order fitted so far).
+    // frequencies than poles: bound it by the database.
     let carried = db.omega_rad_s.len().saturating_sub(2) & !1;
     options.fit.max_order = options.fit.max_order.min(carried.max(2));
-    let mut model = at(case, lc, KEY, CumminsModel::from_db(&db, options))?;
+    let mut model = at(case, lc, KEY, CumminsModel::from_db(db, options))?;
     model.memory = match spec.memory.unwrap_or(MemorySpec::StateSpace) {
         MemorySpec::StateSpace => MemoryMethod::StateSpace,
         MemorySpec::Direct => MemoryMethod::Direct,
     };
+    let damping = |name: &str, value: Option<f64>| non_negative(case, lc, &key(name), value.unwrap_or(0.0));
     model.roll_damping = RollDamping {
-        linear_n_m_s: non_negative(
-            case,
-            lc,
-            &key("roll_damping_linear_n_m_s"),
-            spec.roll_damping_linear_n_m_s.unwrap_or(0.0),
-        )?,
-        quadratic_n_m_s2: non_negative(
-            case,
-            lc,
-            &key("roll_damping_quadratic_n_m_s2"),
-            spec.roll_damping_quadratic_n_m_s2.unwrap_or(0.0),
+        linear_n_m_s: damping("roll_damping_linear_n_m_s", spec.roll_damping_linear_n_m_s)?,
+        quadratic_n_m_s2: damping(
+            "roll_damping_quadratic_n_m_s2",
+            spec.roll_damping_quadratic_n_m_s2,
         )?,
     };
-    model.surge_drift_damping_n_s_m = non_negative(
-        case,
-        lc,
-        &key("surge_drift_damping_n_s_m"),
-        spec.surge_drift_damping_n_s_m.unwrap_or(0.0),
-    )?;
-    let at_g = at(case, lc, "vessel", move_reference_point(&db, model.cog_m))?;
+    model.surge_drift_damping_n_s_m = damping("surge_drift_damping_n_s_m", spec.surge_drift_damping_n_s_m)?;
+    let at_g = at(case, lc, "vessel", move_reference_point(db, model.cog_m))?;
     let eta0 = match (spec.initial_position_m, spec.initial_heading_deg) {
         (Some(p), Some(h)) => [p[0], p[1], 0.0, 0.0, 0.0, h.to_radians()],
         (None, None) => [0.0; 6],
@@ -376,7 +394,7 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -
         )),
     };
     let z_g = model.cog_m[2];
-    let names = loads(case, lc, &db, &mut model, z_g)?;
+    let names = loads(case, lc, db, &mut model, z_g)?;
     if spec.tabulate_lines.unwrap_or(post::DEFAULT_TABULATE_LINES) {
         at(
             case,
@@ -385,34 +403,47 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -
             model.tabulate_mooring(&eta0, LineTableOptions::default()),
         )?;
     }
-    let ramp = non_negative(
-        case,
-        lc,
-        &key("ramp_s"),
-        spec.ramp_s.unwrap_or(post::DEFAULT_RAMP_S),
-    )?;
-    let split = positive(
-        case,
-        lc,
-        &key("split_rad_s"),
-        spec.split_rad_s.unwrap_or(post::DEFAULT_SPLIT_RAD_S),
-    )?;
+    Ok((model, at_g, eta0, names))
+}
+
+/// The seeds to run: one (unused) for a regular wave, the `seeds` key, or
+/// the sea's own seed.
+fn seeds(case: &Case, lc: &LoadCase, spec: &CumminsSpec) -> Result<Vec<u64>> {
     let base_seed = lc.spec.environment.waves.as_ref().map_or(1, |w| w.synthesis.seed);
-    let seeds = match (&spec.seeds, &spec.regular_wave) {
+    Ok(match (&spec.seeds, &spec.regular_wave) {
         (_, Some(_)) => vec![0],
         (Some(s), None) if s.is_empty() => bail!(case.key_error(lc, &key("seeds"), "give at least one seed")),
         (Some(s), None) => s.clone(),
         (None, None) => vec![base_seed],
-    };
+    })
+}
+
+/// What the runs of every seed give: the runs, the first seed's sea (for
+/// the spectra) and the warnings.
+struct Runs {
+    runs: Vec<Run>,
+    first_sea: Option<Sea>,
+    warnings: Vec<String>,
+}
+
+fn run_seeds(
+    case: &Case,
+    lc: &LoadCase,
+    spec: &CumminsSpec,
+    steps: &Steps,
+    db: &HydroDb,
+    (model, at_g, eta0): (&CumminsModel, &HydroDb, &[f64; 6]),
+    seeds: &[u64],
+) -> Result<Runs> {
     let mut runs = Vec::new();
     let mut first_sea = None;
     let mut warnings = model.reconstruction.warnings();
-    for &seed in &seeds {
-        let sea = sea(case, lc, &spec, duration, seed)?;
+    for &seed in seeds {
+        let sea = sea(case, lc, spec, steps.duration_s, seed)?;
         let mut m = model.clone();
         if let Some(s) = &sea {
-            let mut w = at(case, lc, KEY, FirstOrderWaveLoads::new(&at_g, &s.seas))?;
-            w.ramp_s = ramp;
+            let mut w = at(case, lc, KEY, FirstOrderWaveLoads::new(at_g, &s.seas))?;
+            w.ramp_s = steps.ramp_s;
             if w.variance_outside > 0.01 && runs.is_empty() {
                 warnings.push(format!(
                     "{:.1} % of the wave variance lies outside the database's frequencies (no first-order load there)",
@@ -421,47 +452,62 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -
             }
             m.waves = Some(w);
             if spec.regular_wave.is_none() && spec.slow_drift.unwrap_or(true) {
-                m.drift = Some(slow_drift(case, lc, &db, s, &eta0)?);
+                m.drift = Some(slow_drift(case, lc, db, s, eta0)?);
             }
         }
         let settings = SimulationSettings {
             mooring: post::DEFAULT_MOORING_UPDATE,
             record_energy: false,
-            ..SimulationSettings::new(dt, duration, 1)
+            ..SimulationSettings::new(steps.dt_s, steps.duration_s, 1)
         };
-        let record = at(
-            case,
-            lc,
-            KEY,
-            simulate(
-                &m,
-                InitialState {
-                    eta: eta0,
-                    eta_dot: [0.0; 6],
-                },
-                settings,
-            ),
-        )?;
-        let samples = record.eta.len().div_ceil(every);
-        let start = ((transient / out_dt).round() as usize).min(samples.saturating_sub(1));
-        runs.push(Run { record, every, start });
+        let initial = InitialState {
+            eta: *eta0,
+            eta_dot: [0.0; 6],
+        };
+        let record = at(case, lc, KEY, simulate(&m, initial, settings))?;
+        let samples = record.eta.len().div_ceil(steps.every);
+        let start = ((steps.transient_s / steps.out_dt_s).round() as usize).min(samples.saturating_sub(1));
+        runs.push(Run {
+            record,
+            every: steps.every,
+            start,
+        });
         if first_sea.is_none() {
             first_sea = sea;
         }
     }
-    let first = &runs[0];
-    let t = first.times();
-    let dofs: Vec<Vec<f64>> = (0..6).map(|k| first.dof(k)).collect();
-    // motions.csv and the LF/WF split.
+    Ok(Runs {
+        runs,
+        first_sea,
+        warnings,
+    })
+}
+
+/// `motions.csv`, `motions_lf_wf.csv` and the motion plots of the first
+/// seed; returns the LF/WF σ per DOF.
+fn write_motions(
+    case: &Case,
+    lc: &LoadCase,
+    dir: &Path,
+    steps: &Steps,
+    first: &Run,
+    t: &[f64],
+    dofs: &[Vec<f64>],
+) -> Result<serde_json::Map<String, Value>> {
     let mut header = vec!["time_s"];
     header.extend(DOF_NAMES);
-    let mut cols: Vec<&[f64]> = vec![&t];
+    let mut cols: Vec<&[f64]> = vec![t];
     cols.extend(dofs.iter().map(Vec::as_slice));
     write_columns(&dir.join("motions.csv"), &header, &cols)?;
     let mut split_cols = Vec::new();
     let mut split_json = serde_json::Map::new();
     for (k, x) in dofs.iter().enumerate() {
-        let (lf, wf) = at(case, lc, &key("split_rad_s"), frequency_split(x, out_dt, split))?;
+        let (lf, wf) = at(
+            case,
+            lc,
+            &key("split_rad_s"),
+            frequency_split(x, steps.out_dt_s, steps.split_rad_s),
+        )?;
         split_json.insert(
             DOF_NAMES[k].to_string(),
             json!({ "lf_sigma": std_dev(&lf[first.start..]), "wf_sigma": std_dev(&wf[first.start..]) }),
@@ -475,10 +521,41 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -
         .collect();
     let mut h: Vec<&str> = vec!["time_s"];
     h.extend(split_names.iter().map(String::as_str));
-    let mut c: Vec<&[f64]> = vec![&t];
+    let mut c: Vec<&[f64]> = vec![t];
     c.extend(split_cols.iter().map(Vec::as_slice));
     write_columns(&dir.join("motions_lf_wf.csv"), &h, &c)?;
-    motion_plots(lc, dir, &t, &dofs)?;
+    motion_plots(lc, dir, t, dofs)?;
+    Ok(split_json)
+}
+
+/// Run `[analysis.cummins]` of one load case into `dir`; returns its
+/// summary (also written as `cummins_summary.json`).
+pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -> Result<Value> {
+    let spec = lc
+        .spec
+        .analysis
+        .cummins
+        .clone()
+        .expect("dispatched only when present");
+    let steps = steps(case, lc, &spec)?;
+    let db = super::database(case, lc, computed)?.ok_or_else(|| {
+        case.key_error(
+            lc,
+            KEY,
+            "needs the vessel's hydrodynamic database: [vessel] hydrodb, wamit or capytaine, or an [analysis.bem] of this load case",
+        )
+    })?;
+    let (model, at_g, eta0, names) = model(case, lc, &spec, &db)?;
+    let seeds = seeds(case, lc, &spec)?;
+    let Runs {
+        runs,
+        first_sea,
+        warnings,
+    } = run_seeds(case, lc, &spec, &steps, &db, (&model, &at_g, &eta0), &seeds)?;
+    let first = &runs[0];
+    let t = first.times();
+    let dofs: Vec<Vec<f64>> = (0..6).map(|k| first.dof(k)).collect();
+    let split_json = write_motions(case, lc, dir, &steps, first, &t, &dofs)?;
     // Statistics per DOF and seed; Gumbel over seeds.
     let mut motions = serde_json::Map::new();
     for (k, name) in DOF_NAMES.iter().enumerate() {
@@ -489,7 +566,7 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -
     let tensions = write_tensions(dir, &names, &model, &runs, &seeds, &t)?;
     let spectra = match &first_sea {
         Some(s) if s.spectrum.is_some() && at_g.rao.is_some() => {
-            Some(spectra(dir, lc, &at_g, s, first, &dofs, out_dt)?)
+            Some(spectra(dir, lc, &at_g, s, first, &dofs, steps.out_dt_s)?)
         }
         _ => None,
     };
@@ -498,25 +575,24 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -
             first,
             r.omega_rad_s,
             r.amplitude_m,
-            transient,
-            duration,
+            steps.transient_s,
+            steps.duration_s,
         )?),
         None => None,
     };
-    let ss = &model.state_space;
     let mut summary = json!({
-        "duration_s": duration,
-        "time_step_s": dt,
-        "output_step_s": out_dt,
-        "transient_s": transient,
+        "duration_s": steps.duration_s,
+        "time_step_s": steps.dt_s,
+        "output_step_s": steps.out_dt_s,
+        "transient_s": steps.transient_s,
         "memory": match model.memory { MemoryMethod::Direct => "direct", _ => "state-space" },
         "memory_s": model.retardation.options.memory_s,
-        "state_space_states": ss.n_states,
+        "state_space_states": model.state_space.n_states,
         "centre_of_gravity_m": model.cog_m,
         "reconstruction": reconstruction(&model),
         "warnings": warnings,
         "motions": motions,
-        "lf_wf_split": { "split_rad_s": split, "dofs": split_json },
+        "lf_wf_split": { "split_rad_s": steps.split_rad_s, "dofs": split_json },
         "points": points,
         "element_tensions_n": tensions,
         "mpm_fits": "rayleigh: mean + sigma sqrt(2 ln N); weibull: least-squares fit of the peak excesses; gumbel: method of moments over the seeds' maxima (>= 3 seeds)",

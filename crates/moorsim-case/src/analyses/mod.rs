@@ -99,7 +99,8 @@ impl AnalysisKind {
     fn reads_database(self) -> bool {
         use AnalysisKind::*;
         match self {
-            SurgeSpectral | SurgeTime | Decay | Equilibrium | Stability | Simulate | StabilityMap => true,
+            SurgeSpectral | SurgeTime | Decay | Equilibrium | Stability | Simulate | StabilityMap
+            | Cummins => true,
             Bem | Strip | Morison | Mooring => false,
         }
     }

@@ -651,7 +651,7 @@ fn entries(
 ///
 /// The matrices are filled in place by parallel tasks that write disjoint
 /// elements: one task per pair of 64 × 64 tiles (I, J), I ≤ J, in which pairs
-/// that use the one-point rule both ways ([`one_point_both_ways`]) are
+/// that use the one-point rule both ways (`one_point_both_ways`) are
 /// evaluated once (reciprocity): G(x_i; c_e) gives the entry (i, e) and, from
 /// the source-point gradient, the transposed entry (e, i), G(x_e; c_i) =
 /// G(x_i; c_e), ∇_x G(x_e; c_i) = ∇_ξ G(x_i; ξ)|c_e, scaled by the area ratio

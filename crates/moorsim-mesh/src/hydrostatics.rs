@@ -101,8 +101,8 @@ impl MassProperties {
 
     /// The 6×6 rigid-body mass matrix about `reference_m` (DOF order surge, sway,
     /// heave, roll, pitch, yaw), WAMIT User Manual §3.2 / Newman (1977) §7.2:
-    /// M = [[m·E, −m[r]×], [m[r]×, I_G + m(|r|²E − r rᵀ)]] with r = COG − reference
-    /// and [r]× the cross-product matrix (so M15 = m z_G, M16 = −m y_G, M24 = −m z_G, …).
+    /// `M = [[m·E, −m[r]×], [m[r]×, I_G + m(|r|²E − r rᵀ)]]` with r = COG − reference
+    /// and `[r]×` the cross-product matrix (so M15 = m z_G, M16 = −m y_G, M24 = −m z_G, …).
     pub fn mass_matrix(&self, reference_m: [f64; 3]) -> [[f64; 6]; 6] {
         let m = self.mass_kg;
         let r = sub(self.cog_m, reference_m);

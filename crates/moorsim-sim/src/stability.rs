@@ -184,7 +184,7 @@ impl Linearisation {
     }
 }
 
-/// Routh criterion on a polynomial a₀σⁿ + a₁σⁿ⁻¹ + … (a[0] leading):
+/// Routh criterion on a polynomial a₀σⁿ + a₁σⁿ⁻¹ + … (`a[0]` leading):
 /// all roots in the open left half plane.
 pub fn routh_stable(a: &[f64]) -> bool {
     let lead = a[0];

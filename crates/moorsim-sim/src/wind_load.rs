@@ -316,7 +316,7 @@ impl WindLoad {
         ]
     }
 
-    /// Linearisation at rest (mean wind): (∂X/∂(u, v) as D[k][0..2], ∂X/∂x6).
+    /// Linearisation at rest (mean wind): (∂X/∂(u, v) as `D[k][0..2]`, ∂X/∂x6).
     pub fn linearise(&self, heading_rad: f64) -> ([[f64; 3]; 3], [f64; 3]) {
         let vw = self.speed_m_s;
         let beta = self.direction_rad - heading_rad;

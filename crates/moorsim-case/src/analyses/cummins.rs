@@ -169,7 +169,6 @@ fn about_g(mut e: Element, z_g: f64) -> Element {
 /// The mooring elements with their names, current and wind: from the SPM
 /// model of the case when it has current, wind, hawsers or springs (which
 /// need `[vessel]` particulars), else the catenary elements alone.
-#[allow(clippy::type_complexity)]
 fn loads(
     case: &Case,
     lc: &LoadCase,
@@ -182,7 +181,7 @@ fn loads(
     let needs_spm = env.current.is_some()
         || env.wind.is_some()
         || m.is_some_and(|m| m.hawser.is_some() || m.spring.is_some());
-    let (elements, mut names) = if needs_spm {
+    let (elements, names) = if needs_spm {
         let spm = super::spm::build_model(case, lc, &super::spm::Waves::None, Some(db))?;
         model.current = spm.current.clone();
         model.wind = spm.wind.clone();
@@ -193,20 +192,9 @@ fn loads(
         (e, names)
     } else {
         let e = super::mooring::elements(case, lc)?;
-        (e, Vec::new())
+        let names = e.iter().map(super::mooring::element_name).collect();
+        (e, names)
     };
-    if names.len() != elements.len() {
-        names = elements
-            .iter()
-            .enumerate()
-            .map(|(i, e)| match e {
-                Element::Line(l) => l.name.clone(),
-                Element::Turret(_) => "mooring.turret".to_string(),
-                Element::Spread(_) => "hull lines".to_string(),
-                _ => format!("element[{i}]"),
-            })
-            .collect();
-    }
     model.mooring = elements.into_iter().map(|e| about_g(e, z_g)).collect();
     Ok(names)
 }

@@ -310,14 +310,20 @@ pub fn element_names(model: &SpmModel) -> Vec<String> {
         .map(|i| format!("mooring.hawser[{i}]"))
         .collect();
     names.extend((0..model.springs.len()).map(|i| format!("mooring.spring[{i}]")));
-    names.extend(model.elements.iter().map(|e| match e {
+    names.extend(model.elements.iter().map(element_name));
+    names
+}
+
+/// The name of one mooring element in outputs (a catenary line by its own
+/// name).
+pub(crate) fn element_name(e: &Element) -> String {
+    match e {
         Element::Hawser(_) => "hawser".to_string(),
         Element::Spring(_) => "spring".to_string(),
         Element::Line(l) => l.name.clone(),
         Element::Turret(_) => "mooring.turret".to_string(),
         Element::Spread(_) => "hull lines".to_string(),
-    }));
-    names
+    }
 }
 
 /// The SPM equilibrium's `element_tensions_n`: each element's tension (a

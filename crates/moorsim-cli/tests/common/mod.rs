@@ -27,9 +27,12 @@ pub fn text(o: &Output) -> String {
     )
 }
 
-/// A fresh, empty directory for one test (unique per name and process).
+/// A fresh, empty directory for one test (unique per name), under Cargo's
+/// per-target scratch folder (`target/tmp`): the next run of the same test
+/// replaces it and `cargo clean` removes it, so runs leave nothing in the
+/// system's temporary folder.
 pub fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("moorsim-test-{name}-{}", std::process::id()));
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("moorsim-test-{name}"));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("a scratch directory");
     dir

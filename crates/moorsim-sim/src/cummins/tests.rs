@@ -236,6 +236,20 @@ fn mpm_of_a_gaussian_process_equals_the_theory() {
         300.0 * se / mode
     );
     assert!((mean_mpm - rayleigh).abs() < 3.0 * se_mpm);
+    // The Gumbel location of the 60 maxima against the mode of the maximum
+    // from the spectrum with the narrow band's clumped crossings
+    // (`gaussian_maximum_mode`, Vanmarcke 1975): the iid-peak mode above
+    // assumes independent peaks, which a band this narrow does not have.
+    // se of a moment-fitted Gumbel location ≈ 1.4 b/√n (b the fitted scale).
+    let m1: f64 = omega.iter().map(|w| 0.5 * amplitude * amplitude * w).sum();
+    let moments = extremes::SpectralMoments { m0, m1, m2 };
+    let clumped = m0.sqrt() * extremes::gaussian_maximum_mode(&moments, DURATION_S).unwrap();
+    println!(
+        "mode of the maximum with clumped crossings {clumped:.4}: Gumbel location {:+.2} % (3 se = {:.2} %)",
+        100.0 * (mu / clumped - 1.0),
+        300.0 * se / clumped
+    );
+    assert!((mu - clumped).abs() < 3.0 * se, "Gumbel location {mu} against {clumped}");
 }
 
 /// The rotating-phasor stage loads of one step equal the per-stage

@@ -29,7 +29,7 @@ use moorsim_hydro::{DriftQtfOptions, HydroDb, QtfComposition, drift_qtf, move_re
 use moorsim_sim::cummins::post::frequency_split;
 use moorsim_sim::cummins::{
     CumminsModel, CumminsOptions, DirectionalComponents, FirstOrderWaveLoads, InitialState, MooringUpdate,
-    SimulationSettings, SlowLoadMotion, simulate,
+    SimulationSettings, SlowLoadMotion, TimeDomainRecord, simulate,
 };
 use moorsim_sim::drift_loads::{DriftAmplitudeModel, DriftFan, DriftLoads, IrregularDrift};
 use moorsim_sim::hydrodb_inputs::{HydroDbOptions, spm_hydro_inputs};
@@ -147,6 +147,13 @@ fn models(first_order: bool, slow_loads: SlowLoadMotion) -> (CumminsModel, SpmMo
         six.waves = Some(w);
     }
     six.slow_loads = slow_loads;
+    if let SlowLoadMotion::LowFrequencyPart {
+        wave_frequency_mooring,
+    } = slow_loads
+    {
+        six.decompose_wave_frequency(wave_frequency_mooring)
+            .expect("decomposition");
+    }
     six.drift = Some(drift.clone());
     six.current = Some(current.clone());
     six.wind = Some(wind.clone());
@@ -165,18 +172,26 @@ fn models(first_order: bool, slow_loads: SlowLoadMotion) -> (CumminsModel, SpmMo
     (six, three)
 }
 
+/// The 6-DOF settings of both tests: h = 0.2 s, the mooring linearised per
+/// step, a sample every OUT_S.
+fn settings(duration_s: f64) -> SimulationSettings {
+    SimulationSettings {
+        mooring: MooringUpdate::LinearisedPerStep,
+        record_energy: false,
+        ..SimulationSettings::new(0.2, duration_s, (OUT_S / 0.2).round() as usize)
+    }
+}
+
 /// Surge, sway (m) and yaw (deg) of G after the transient: the 6-DOF
 /// record low-pass filtered at 0.2 rad/s (`frequency_split`, the case's
 /// default split), and the 3-DOF record.
-fn slow_records(first_order: bool, slow_loads: SlowLoadMotion) -> ([Vec<f64>; 3], [Vec<f64>; 3]) {
+fn slow_records(
+    first_order: bool,
+    slow_loads: SlowLoadMotion,
+) -> ([Vec<f64>; 3], [Vec<f64>; 3], TimeDomainRecord) {
     let (six, three) = models(first_order, slow_loads);
     let duration = TRANSIENT_S + RECORD_S;
-    let settings = SimulationSettings {
-        mooring: MooringUpdate::LinearisedPerStep,
-        record_energy: false,
-        ..SimulationSettings::new(0.2, duration, (OUT_S / 0.2).round() as usize)
-    };
-    let r6 = simulate(&six, InitialState::default(), settings).expect("6-DOF runs");
+    let r6 = simulate(&six, InitialState::default(), settings(duration)).expect("6-DOF runs");
     // The 3-DOF model's pose has z = 0 and no trim: its turret's fairleads
     // at the 6-DOF model's mean fairlead height (set-down and trim moved
     // them), so that the lines pull the same way at the same offset.
@@ -219,7 +234,7 @@ fn slow_records(first_order: bool, slow_loads: SlowLoadMotion) -> ([Vec<f64>; 3]
             .map(|s| s[k] * scale[k])
             .collect()
     });
-    (lf, spm)
+    (lf, spm, r6)
 }
 
 /// Mean, σ, max of a record and their sampling errors from BATCHES batches
@@ -327,43 +342,99 @@ fn six_dof_slow_motions_equal_the_three_dof_model_in_the_same_slow_loads() {
         );
         assert!(p.response(0.0).re.abs() < 1e-6 * reference, "pair {:?}", p.dofs);
     }
-    let (six, three) = slow_records(false, SlowLoadMotion::Total);
+    // The decomposition of `SlowLoadMotion::LowFrequencyPart` with no
+    // first-order waves is the slow-loads-only model bit for bit (its
+    // wave-frequency sub-system has no load: x_WF stays 0, the mooring's
+    // difference W(x_LF + 0) − W(x_LF) is 0), over 300 s (≈ 0.3 s CPU).
+    let mut split = model.clone();
+    split.decompose_wave_frequency(true).expect("decomposition");
+    let total = simulate(&model, InitialState::default(), settings(300.0)).expect("runs");
+    let parts = simulate(&split, InitialState::default(), settings(300.0)).expect("runs");
+    assert_eq!(total.eta, parts.eta);
+    assert_eq!(total.eta_dot, parts.eta_dot);
+    assert_eq!(total.tensions_n, parts.tensions_n);
+    assert!(parts.wave_frequency.iter().all(|x| x.iter().all(|&v| v == 0.0)));
+    assert!(
+        parts.eta[300][0].abs() > 1.0,
+        "the barge moves: surge {}",
+        parts.eta[300][0]
+    );
+    let (six, three, _) = slow_records(false, SlowLoadMotion::Total);
     let worst = compare("slow loads only", &six, &three);
     assert!(worst < 1.0, "worst difference {worst:.2} sampling errors");
 }
 
-/// **Fails; ignored.** With the first-order waves on the 6-DOF model (same
-/// seed: its slow drift is the 3-DOF model's), the low-pass filtered 6-DOF
-/// surge, sway and yaw (0.2 rad/s) against the 3-DOF model in mean, σ and
-/// max, criterion two sampling errors of the 3-DOF record (six 600-s
-/// batches).
+/// With the first-order waves on the 6-DOF model (same seed: its slow
+/// drift is the 3-DOF model's) and the thesis' decomposition x = x_LF +
+/// x_WF (`SlowLoadMotion::LowFrequencyPart`, Wichers 1988 eqs. 6.2.1–6.2.2:
+/// every load but the first-order waves on x_LF, the mooring on x_LF; x_WF
+/// the linear response synthesised from the model's transfer function at
+/// ψ_LF), the low-pass filtered (0.2 rad/s) total surge, sway and yaw
+/// against the 3-DOF model in mean, σ and max, criterion two sampling
+/// errors of the 3-DOF record (six 600-s batches). x_WF's own slow part
+/// (below 0.2 rad/s) must be negligible: below 1 % of the 3-DOF σ (it has
+/// none by construction but what the slow heading's modulation of H and
+/// the split's leakage leave).
 ///
-/// Measured (cummins16i, turret 38 m, 0.3 m/s, main of 24 Dec): with the
-/// slow loads on the total motion (the default) worst **24.8 se** (surge σ
-/// 28.4 against 8.2 m, sway σ 30.8 against 7.7 m, yaw σ 31.7° against
-/// 19.2°). One term at a time on the low-pass motion (0.2 rad/s,
-/// `SlowLoadMotion::LowPass`), the others on the total: the frame terms
-/// (all of M + A_LF on the slow velocity) 3.67 se; the current's relative
-/// heading 5.97; the current's relative velocity 16.2; the wind (velocity
-/// and heading) 17.6; the drift's heading 22.4. All but the frame terms
-/// 1.97 se; all, with the frame terms of the added mass only on the slow
-/// velocity (the option as made) **2.91 se** (sway mean −54.79 against
-/// −51.27 m) — and the same model without the first-order waves 3.59 se
-/// (sway mean −55.62): with the option the wave-frequency motion no longer
-/// widens the slow motion (surge σ 5.91 / 5.95 m with / without the waves,
-/// yaw σ 15.5° / 16.2°), and what remains is the filter's lag (≈ √2 ω/ω_c,
-/// 0.35 rad at 0.05 rad/s) in the slow damping and frame terms, which the
-/// 3-DOF model does not have. So the widening was the wave-frequency
-/// velocities in the quadratic current drag and in the added mass's frame
-/// terms (a₂₂ v r with wave-frequency v, r: their mean and slow parts are
-/// second-order loads the drift QTF already holds) and the wave-frequency
-/// yaw in the current heading. Run: `cargo test -p moorsim-sim --test
-/// integration -- cummins_spm:: --ignored --nocapture` (≈ 7 s CPU in the
-/// test profile).
+/// Measured (cummins16k): worst **0.99 se** (surge mean −35.91 against
+/// −35.35 m), the slow-loads-only model's numbers to four digits (x_LF is
+/// that model); x_WF's slow part σ 0.0005 m / 0.0008 m / 0.0023° (surge,
+/// sway, yaw), its wave-frequency σ 0.235 m / 0.118 m / 0.339°. Before:
+/// with the slow loads on the total motion 24.8 se; on a Butterworth
+/// low-pass of it (`SlowLoadMotion::LowPass`, 0.2 rad/s) 2.91 se, the
+/// filter's lag (cummins16i). Cost ≈ 4 s CPU in the test profile (one hour
+/// of both models).
 #[test]
-#[ignore = "fails: 2.91 se with the slow loads on the low-pass motion (the filter's lag; see the comment)"]
 fn six_dof_low_pass_motions_in_waves_equal_the_three_dof_model() {
-    let (six, three) = slow_records(true, SlowLoadMotion::LowPass { cut_off_rad_s: 0.2 });
+    let split = SlowLoadMotion::LowFrequencyPart {
+        wave_frequency_mooring: false,
+    };
+    let (six, three, r6) = slow_records(true, split);
     let worst = compare("with first-order waves", &six, &three);
+    let slow_wf = wave_frequency_slow_part(&r6);
+    for k in 0..3 {
+        let sigma3 = std_dev(&three[k]);
+        assert!(slow_wf[k][1] < 0.01 * sigma3, "x_WF slow σ {:?}", slow_wf[k]);
+    }
     assert!(worst < 2.0, "worst difference {worst:.2} sampling errors");
+}
+
+/// The mooring on the total pose x_LF + x_WF (`wave_frequency_mooring`,
+/// the lines' linear stiffness to x_WF through the per-step
+/// linearisation): the physical share of the fairlead's wave-frequency
+/// motion, printed (not a comparison: the 3-DOF model has none). Run:
+/// `cargo test -p moorsim-sim --test integration -- cummins_spm:: --ignored --nocapture`.
+#[test]
+#[ignore = "a printed study (≈ 4 s CPU): the mooring's share of the wave-frequency motion"]
+fn six_dof_with_the_mooring_on_the_total_pose() {
+    let split = SlowLoadMotion::LowFrequencyPart {
+        wave_frequency_mooring: true,
+    };
+    let (six, three, r6) = slow_records(true, split);
+    compare("mooring on the total pose", &six, &three);
+    wave_frequency_slow_part(&r6);
+}
+
+/// The slow content of x_WF (below 0.2 rad/s) after the transient: mean
+/// and σ of its surge, sway (m) and yaw (deg), printed with its
+/// wave-frequency σ.
+fn wave_frequency_slow_part(r6: &TimeDomainRecord) -> [[f64; 2]; 3] {
+    let start = (TRANSIENT_S / OUT_S).round() as usize;
+    let n = (RECORD_S / OUT_S).round() as usize;
+    let scale = [1.0, 1.0, 180.0 / std::f64::consts::PI];
+    std::array::from_fn(|k| {
+        let d = [0usize, 1, 5][k];
+        let x: Vec<f64> = r6.wave_frequency[start..start + n]
+            .iter()
+            .map(|e| e[d] * scale[k])
+            .collect();
+        let (lf, hf) = frequency_split(&x, r6.dt_s, 0.2).expect("split");
+        println!(
+            "x_WF dof {d}: slow part mean {:.4} σ {:.4}; wave-frequency part σ {:.4}",
+            mean(&lf),
+            std_dev(&lf),
+            std_dev(&hf)
+        );
+        [mean(&lf), std_dev(&lf)]
+    })
 }

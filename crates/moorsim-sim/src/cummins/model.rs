@@ -36,6 +36,7 @@
 
 use moorsim_core::error::{Error, Result};
 use moorsim_hydro::{HydroDb, Matrix6, move_reference_point};
+use num_complex::Complex64;
 
 use super::line_table::{LineTableOptions, TabulatedTurret};
 use super::retardation::{ReconstructionCheck, Retardation, RetardationOptions};
@@ -80,9 +81,11 @@ pub struct RollDamping {
 /// body's stay on the total velocity, exact kinematics). The mooring, the
 /// first-order wave loads (their slow position and heading filter,
 /// [`CumminsModel::slow_time_constant_s`]) and the memory see the total
-/// motion; the mooring always sees the total
-/// pose (the fairlead's wave-frequency motion in a nonlinear line is
-/// physics the split leaves out).
+/// motion; with `Total` and `LowPass` the mooring sees the total pose (the
+/// fairlead's wave-frequency motion in a nonlinear line is physics a split
+/// would leave out). `LowPass` lags (≈ √2 ω/ω_c in phase at the slow
+/// frequencies); [`SlowLoadMotion::LowFrequencyPart`] separates the two
+/// motions without a filter, as the thesis does.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum SlowLoadMotion {
     /// The total motion (the default).
@@ -99,6 +102,62 @@ pub enum SlowLoadMotion {
         /// 0.08 of the 0.7 rad/s of a Tp 9 s sea).
         cut_off_rad_s: f64,
     },
+    /// The low-frequency part x_LF of the thesis' decomposition
+    /// x = x_LF + x_WF (Wichers 1988 eqs. 6.2.1, 6.2.2), without a filter.
+    /// x_LF is integrated with every load but the first-order waves on it:
+    /// drift, drift damping, current, wind, mooring, turret friction,
+    /// hydrostatics, memory, viscous roll damping and the frame terms (rigid
+    /// body and added mass) of ν_LF, so that it is exactly the model with the
+    /// same slow loads and no first-order waves. x_WF is the linear
+    /// wave-frequency response (eq. 6.2.2 without the mooring term) in its
+    /// stationary form, synthesised from the time domain's own transfer
+    /// function at the low-frequency heading and position (eq. 6.2.5, no
+    /// lag):
+    ///
+    /// x_WF(t) = Re Σ_i ζ_i H(ω_i, β_d − ψ_LF) e^{i(ω_i t + ε_i − k_i s_LF)},
+    /// H = [−ω²(M + A∞) + iω K̂(iω) + C + iω b₁ e₄e₄ᵀ]⁻¹ X,
+    ///
+    /// K̂ the state-space fit's transform of K (zero with
+    /// [`MemoryMethod::Off`]), b₁ the linear roll damping
+    /// ([`CumminsModel::decompose_wave_frequency`]). Why not a second Cummins
+    /// system integrated beside x_LF: it has no restoring in surge, sway and
+    /// yaw and no damping at zero frequency, so its start-up and any slow
+    /// content of its loads drift without bound (tried: x_WF's slow part
+    /// reached σ 8.9 m in surge and 14.5° in yaw in an hour); the
+    /// stationary response has none, costs one sum per sample, and is the
+    /// separated method of SIMO-type programs and the thesis' small-amplitude
+    /// model.
+    ///
+    /// The record's motion is x_LF + x_WF (x_WF's surge and sway turned by
+    /// ψ_LF into earth axes; [`super::simulation::TimeDomainRecord::wave_frequency`]
+    /// keeps x_WF). What it leaves out: every effect of the wave-frequency
+    /// motion on the slow loads (drag of the wave-frequency velocity, the
+    /// wave-frequency yaw in the load headings, its frame terms), the
+    /// quadratic roll damping b₂ in x_WF, and, without
+    /// `wave_frequency_mooring`, the mooring's response to the fairlead's
+    /// wave-frequency motion.
+    LowFrequencyPart {
+        /// The mooring on the total pose x_LF + x_WF (its wave-frequency and
+        /// nonlinear parts then act in the low-frequency equation, where
+        /// the slow damping and restoring are; with
+        /// [`super::simulation::MooringUpdate::LinearisedPerStep`] through
+        /// the step's linearisation about x_LF, −K u_WF: the line's linear
+        /// stiffness only); false: the mooring on x_LF.
+        wave_frequency_mooring: bool,
+    },
+}
+
+/// The synthesised wave-frequency motion of [`SlowLoadMotion::LowFrequencyPart`]:
+/// x_WF and ẋ_WF as sums of the sea's components, and the first-order
+/// loads they were made from.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct WaveFrequencyMotion {
+    /// H per component and heading (x_WF = its `force`).
+    pub(crate) motion: FirstOrderWaveLoads,
+    /// iω H (ẋ_WF).
+    pub(crate) velocity: FirstOrderWaveLoads,
+    /// The first-order loads H was made from (the model's `waves` then).
+    pub(crate) built_from: FirstOrderWaveLoads,
 }
 
 /// The 6-DOF model.
@@ -143,6 +202,9 @@ pub struct CumminsModel {
     pub slow_loads: SlowLoadMotion,
     /// (M + A∞)⁻¹.
     inverse_mass: Matrix6,
+    /// The synthesised x_WF of [`SlowLoadMotion::LowFrequencyPart`]
+    /// ([`CumminsModel::decompose_wave_frequency`]).
+    wave_frequency: Option<Box<WaveFrequencyMotion>>,
     /// Line tables of the turret elements ([`CumminsModel::tabulate_mooring`]),
     /// one entry per element of `mooring` (None: solved).
     tabulated: Vec<Option<TabulatedTurret>>,
@@ -282,6 +344,7 @@ impl CumminsModel {
             slow_time_constant_s: 100.0,
             slow_loads: SlowLoadMotion::Total,
             inverse_mass: [[0.0; 6]; 6],
+            wave_frequency: None,
             tabulated: Vec::new(),
         };
         model.update_inverse_mass()?;
@@ -623,6 +686,114 @@ impl CumminsModel {
         let px = m(0, 0) * u + m(0, 1) * v + m(0, 5) * r;
         let py = m(1, 0) * u + m(1, 1) * v + m(1, 5) * r;
         [r * py, -r * px, 0.0, 0.0, 0.0, -(u * py - v * px)]
+    }
+
+    /// Select [`SlowLoadMotion::LowFrequencyPart`] and synthesise its x_WF
+    /// from the model's first-order loads `waves` (call after setting them,
+    /// the memory, the mass and the roll damping; the simulation refuses a
+    /// decomposition made from other loads): per sea component and heading
+    /// H = Z⁻¹X with Z = −ω²(M + A∞) + iω K̂(iω) + C + iω b₁ e₄e₄ᵀ, K̂(iω) =
+    /// Σ_poles r/(iω − p) of the state-space fit (the memory force of a
+    /// harmonic velocity; with [`MemoryMethod::Direct`] the same fit, with
+    /// [`MemoryMethod::Off`] zero), C the heave, roll and pitch columns.
+    /// Without waves x_WF = 0.
+    pub fn decompose_wave_frequency(&mut self, wave_frequency_mooring: bool) -> Result<()> {
+        self.slow_loads = SlowLoadMotion::LowFrequencyPart {
+            wave_frequency_mooring,
+        };
+        let Some(waves) = &self.waves else {
+            self.wave_frequency = None;
+            return Ok(());
+        };
+        let motion = waves
+            .map_excitation(|w, x| {
+                let z = self.wave_frequency_impedance(w);
+                moorsim_core::linalg::solve(&z, x)
+            })
+            .ok_or_else(|| {
+                Error::invalid(
+                    format!("body `{}`", self.name),
+                    "−ω²(M + A∞) + iωK̂ + C is singular at a wave component's frequency: check the mass, the hydrostatics and the memory fit",
+                )
+            })?;
+        let velocity = motion
+            .map_excitation(|w, h| Some(std::array::from_fn(|k| Complex64::new(0.0, w) * h[k])))
+            .expect("a product never fails");
+        self.wave_frequency = Some(Box::new(WaveFrequencyMotion {
+            motion,
+            velocity,
+            built_from: waves.clone(),
+        }));
+        Ok(())
+    }
+
+    /// Z(ω) = −ω²(M + A∞) + iω K̂(iω) + C + iω b₁ e₄e₄ᵀ of
+    /// [`CumminsModel::decompose_wave_frequency`].
+    fn wave_frequency_impedance(&self, omega: f64) -> [[Complex64; 6]; 6] {
+        let m = self.total_mass();
+        let mut z: [[Complex64; 6]; 6] = std::array::from_fn(|r| {
+            std::array::from_fn(|c| {
+                let stiff = if (2..5).contains(&c) {
+                    self.hydrostatic_stiffness[r][c]
+                } else {
+                    0.0
+                };
+                Complex64::new(-omega * omega * m[r][c] + stiff, 0.0)
+            })
+        });
+        z[3][3] += Complex64::new(0.0, omega * self.roll_damping.linear_n_m_s);
+        if self.memory != MemoryMethod::Off {
+            let iw = Complex64::new(0.0, omega);
+            for p in &self.state_space.pairs {
+                let (i, j) = p.dofs;
+                z[i][j] += iw * p.response(omega);
+            }
+        }
+        z
+    }
+
+    /// The synthesised x_WF of [`SlowLoadMotion::LowFrequencyPart`] and
+    /// the loads it was made from (None before
+    /// [`CumminsModel::decompose_wave_frequency`] or without waves).
+    pub(crate) fn wave_frequency_motion(&self) -> Option<&WaveFrequencyMotion> {
+        self.wave_frequency.as_deref()
+    }
+
+    /// x_WF and ẋ_WF (heading frame of ψ_LF) at t for the low-frequency
+    /// pose `eta_lf` (zero without the synthesised motion).
+    pub(crate) fn wave_frequency_at(&self, t_s: f64, eta_lf: &[f64]) -> ([f64; 6], [f64; 6]) {
+        match &self.wave_frequency {
+            Some(w) => (
+                w.motion.force(t_s, eta_lf[0], eta_lf[1], eta_lf[5]),
+                w.velocity.force(t_s, eta_lf[0], eta_lf[1], eta_lf[5]),
+            ),
+            None => ([0.0; 6], [0.0; 6]),
+        }
+    }
+
+    /// A heading-frame wrench at the pose of heading `from_psi` in the
+    /// heading frame of `to_psi`.
+    pub(crate) fn turn_heading_frame(w: &[f64; 6], from_psi: f64, to_psi: f64) -> [f64; 6] {
+        earth_to_heading(w, to_psi - from_psi)
+    }
+
+    /// The total motion (η, η̇) = x_LF + x_WF of
+    /// [`SlowLoadMotion::LowFrequencyPart`]: x_WF's surge and sway (in the
+    /// heading frame of ψ_LF) turned into earth axes, the rest added;
+    /// η̇ with the frame's turn at ψ̇_LF.
+    pub(crate) fn compose_motion(
+        (eta, eta_dot): (&[f64], &[f64]),
+        (xi, xi_dot): (&[f64], &[f64]),
+    ) -> ([f64; 6], [f64; 6]) {
+        let (s, c) = eta[5].sin_cos();
+        let r = eta_dot[5];
+        let mut e: [f64; 6] = std::array::from_fn(|k| eta[k] + xi[k]);
+        let mut ed: [f64; 6] = std::array::from_fn(|k| eta_dot[k] + xi_dot[k]);
+        e[0] = eta[0] + (c * xi[0] - s * xi[1]);
+        e[1] = eta[1] + (s * xi[0] + c * xi[1]);
+        ed[0] = eta_dot[0] + (c * xi_dot[0] - s * xi_dot[1] - r * (s * xi[0] + c * xi[1]));
+        ed[1] = eta_dot[1] + (s * xi_dot[0] + c * xi_dot[1] + r * (c * xi[0] - s * xi[1]));
+        (e, ed)
     }
 
     /// Earth accelerations from the heading-frame load minus memory.

@@ -7,7 +7,11 @@
 //! W_rad = ∫ μ·ν dt the energy the radiation memory force μ takes from the
 //! body (radiated), for the energy balance; W_f the turret friction's;
 //! (η_L, η̇_L) the low-pass of [`super::model::SlowLoadMotion::LowPass`]
-//! (integrated always; used by the loads only with that option).
+//! (integrated always; used by the loads only with that option). With
+//! [`SlowLoadMotion::LowFrequencyPart`] (η, η̇) is the low-frequency motion
+//! x_LF (the first-order wave loads left out of its equation) and the record
+//! holds x_LF + x_WF, x_WF the synthesised linear response
+//! ([`CumminsModel::decompose_wave_frequency`]): the layout is unchanged.
 //!
 //! **Memory force.** State space: μ_i = Σ_pairs Σ_poles r z (2 Re(r z) for a
 //! conjugate pair) with z' = p z + ν_j, integrated with the rest (RK4 is
@@ -97,6 +101,10 @@ pub struct TimeDomainRecord {
     pub radiated_j: Vec<f64>,
     /// Energy dissipated by the turrets' bearing friction since t = 0, J.
     pub friction_j: Vec<f64>,
+    /// The wave-frequency part x_WF of [`SlowLoadMotion::LowFrequencyPart`]
+    /// at each sample (surge and sway in the heading frame of ψ_LF; `eta`
+    /// holds x_LF + x_WF); empty with the other options.
+    pub wave_frequency: Vec<[f64; 6]>,
 }
 
 impl TimeDomainRecord {
@@ -133,6 +141,24 @@ pub(crate) const RADIATED: usize = 15;
 pub(crate) const FRICTION: usize = 16;
 pub(crate) const LOW_PASS: usize = 17;
 pub(crate) const MEMORY: usize = 29;
+
+/// Whether the model is the decomposition of [`SlowLoadMotion::LowFrequencyPart`],
+/// and whether its mooring sees the total pose.
+fn decomposition(model: &CumminsModel) -> Option<bool> {
+    match model.slow_loads {
+        SlowLoadMotion::LowFrequencyPart {
+            wave_frequency_mooring,
+        } => Some(wave_frequency_mooring),
+        _ => None,
+    }
+}
+
+/// The total pose x_LF + x_WF(t) of the decomposition at the state y.
+fn total_pose(model: &CumminsModel, t: f64, y: &[f64]) -> [f64; 6] {
+    let (eta, eta_dot) = (&y[ETA..ETA + 6], &y[ETA_DOT..ETA_DOT + 6]);
+    let (xi, xi_dot) = model.wave_frequency_at(t, eta);
+    CumminsModel::compose_motion((eta, eta_dot), (&xi, &xi_dot)).0
+}
 
 /// Velocity history and K table for the direct convolution.
 pub(crate) struct Direct {
@@ -234,15 +260,29 @@ pub(crate) fn derivative(
         _ => [0.0; 6],
     };
     let owned_loads;
+    let decomposed = decomposition(model);
+    // The pose the mooring sees: with the decomposition's wave-frequency
+    // mooring x_LF + x_WF (its wrench turned into the heading frame of
+    // ψ_LF), else η.
+    let total;
+    let pose: &[f64] = if decomposed == Some(true) && !model.mooring.is_empty() {
+        total = total_pose(model, t, y);
+        &total
+    } else {
+        eta
+    };
     let (mut mooring, turret_loads): ([f64; 6], &[f64]) = match step.mooring {
-        Some(m) => (model.mooring_linearised(m, eta), m.turret_loads_n.as_slice()),
+        Some(m) => (model.mooring_linearised(m, pose), m.turret_loads_n.as_slice()),
         None if model.mooring.is_empty() => ([0.0; 6], &[][..]),
         None => {
-            let (w, _, loads) = model.mooring_load_and_turret_loads(eta)?;
+            let (w, _, loads) = model.mooring_load_and_turret_loads(pose)?;
             owned_loads = loads;
             (w, owned_loads.as_slice())
         }
     };
+    if pose[5] != eta[5] {
+        mooring = CumminsModel::turn_heading_frame(&mooring, pose[5], eta[5]);
+    }
     let (friction, friction_power) = model.turret_friction(eta, eta_dot, turret_loads);
     for k in 3..6 {
         mooring[k] += friction[k];
@@ -253,9 +293,14 @@ pub(crate) fn derivative(
     let (lp_eta, lp_dot) = (&y[LOW_PASS..LOW_PASS + 6], &y[LOW_PASS + 6..LOW_PASS + 12]);
     let (low_pass, cut_off) = match model.slow_loads {
         SlowLoadMotion::LowPass { cut_off_rad_s } => (Some((lp_eta, lp_dot)), cut_off_rad_s),
-        SlowLoadMotion::Total => (None, 0.0),
+        SlowLoadMotion::Total | SlowLoadMotion::LowFrequencyPart { .. } => (None, 0.0),
     };
-    let mut load = model.load_with(t, (eta, eta_dot), low_pass, &step.waves[half_steps], &mooring);
+    let waves = if decomposed.is_some() {
+        &[0.0; 6]
+    } else {
+        &step.waves[half_steps]
+    };
+    let mut load = model.load_with(t, (eta, eta_dot), low_pass, waves, &mooring);
     for k in 0..6 {
         load[k] -= mu[k];
     }
@@ -302,6 +347,14 @@ pub(crate) fn check_settings(model: &CumminsModel, settings: &SimulationSettings
                 "{cut_off_rad_s} rad/s: the low-pass cut-off must be > 0 and below 1/dt_s ({:.3} rad/s); 0.2 rad/s separates a slow drift from the waves",
                 1.0 / h
             ),
+        ));
+    }
+    if decomposition(model).is_some()
+        && model.wave_frequency_motion().map(|w| &w.built_from) != model.waves.as_ref()
+    {
+        return Err(Error::invalid(
+            "slow_loads",
+            "SlowLoadMotion::LowFrequencyPart needs its wave-frequency motion made from the model's first-order loads: call CumminsModel::decompose_wave_frequency after setting `waves`",
         ));
     }
     if model.memory == MemoryMethod::StateSpace && model.state_space.fastest_pole_rad_s * h > 2.5 {
@@ -368,6 +421,7 @@ pub fn simulate(
         energy_j: Vec::with_capacity(if settings.record_energy { n_samples } else { 0 }),
         radiated_j: Vec::with_capacity(n_samples),
         friction_j: Vec::with_capacity(n_samples),
+        wave_frequency: Vec::new(),
     };
     let mut k1 = vec![0.0; n];
     let mut k2 = vec![0.0; n];
@@ -402,6 +456,8 @@ pub fn simulate(
         }
         let loads = StepLoads {
             waves: match &model.waves {
+                // The decomposition's x_LF has no first-order loads.
+                Some(_) if decomposition(model).is_some() => [[0.0; 6]; 3],
                 Some(w) => w.step_forces_carried(
                     t,
                     h,
@@ -451,12 +507,22 @@ pub(crate) fn push_sample(
     record_energy: bool,
     record: &mut TimeDomainRecord,
 ) -> Result<()> {
-    let eta: [f64; 6] = std::array::from_fn(|k| y[ETA + k]);
-    let eta_dot: [f64; 6] = std::array::from_fn(|k| y[ETA_DOT + k]);
+    let mut eta: [f64; 6] = std::array::from_fn(|k| y[ETA + k]);
+    let mut eta_dot: [f64; 6] = std::array::from_fn(|k| y[ETA_DOT + k]);
+    let decomposed = decomposition(model);
+    if decomposed.is_some() {
+        // The sample's time: push_sample runs at every output step.
+        let t = record.eta.len() as f64 * record.dt_s;
+        let (xi, xi_dot) = model.wave_frequency_at(t, &eta);
+        (eta, eta_dot) = CumminsModel::compose_motion((&eta, &eta_dot), (&xi, &xi_dot));
+        record.wave_frequency.push(xi);
+    }
+    // The tensions at the pose the mooring sees.
     let tensions = match mooring {
+        _ if model.mooring.is_empty() => Vec::new(),
+        _ if decomposed == Some(true) => model.mooring_load(&eta)?.1,
         Some(m) => m.tensions_n.clone(),
-        None if model.mooring.is_empty() => Vec::new(),
-        None => model.mooring_load(&eta)?.1,
+        None => model.mooring_load(&y[ETA..ETA + 6])?.1,
     };
     if record_energy {
         record.energy_j.push(model.energy(&eta, &eta_dot)?);

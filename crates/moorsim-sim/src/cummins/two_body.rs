@@ -232,6 +232,7 @@ impl<'a> BodyRun<'a> {
                 energy_j: Vec::new(),
                 radiated_j: Vec::with_capacity(n_samples),
                 friction_j: Vec::with_capacity(n_samples),
+                wave_frequency: Vec::new(),
             },
             y,
         }

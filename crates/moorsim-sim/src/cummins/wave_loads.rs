@@ -254,6 +254,25 @@ impl FirstOrderWaveLoads {
         })
     }
 
+    /// The same sum with each component's table X(ω_i, β_h) replaced by
+    /// `transfer(ω_i, X)` (e.g. the motion response H = Z⁻¹X of
+    /// [`super::model::CumminsModel::decompose_wave_frequency`]): the same
+    /// phases, slow-position reference, heading interpolation and ramp.
+    /// None when `transfer` fails for a component.
+    pub(crate) fn map_excitation(
+        &self,
+        mut transfer: impl FnMut(f64, &[Complex64; 6]) -> Option<[Complex64; 6]>,
+    ) -> Option<FirstOrderWaveLoads> {
+        let mut out = self.clone();
+        for c in &mut out.components {
+            let w = c.omega_rad_s;
+            for x in &mut c.excitation {
+                *x = transfer(w, x)?;
+            }
+        }
+        Some(out)
+    }
+
     /// Grid index and weight of the relative heading β (rad).
     fn bracket(&self, beta: f64) -> (usize, usize, f64) {
         let h = &self.headings_rad;

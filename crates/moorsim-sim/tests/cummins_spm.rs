@@ -26,7 +26,7 @@
 use moorsim_core::environment::{Water, WaterDepth};
 use moorsim_core::stats::{mean, std_dev};
 use moorsim_hydro::{DriftQtfOptions, HydroDb, QtfComposition, drift_qtf, move_reference_point};
-use moorsim_sim::cummins::post::frequency_split;
+use moorsim_sim::cummins::post::{frequency_split, wave_frequency_spectra};
 use moorsim_sim::cummins::{
     CumminsModel, CumminsOptions, DirectionalComponents, FirstOrderWaveLoads, InitialState, MooringUpdate,
     SimulationSettings, SlowLoadMotion, TimeDomainRecord, simulate,
@@ -188,7 +188,7 @@ fn settings(duration_s: f64) -> SimulationSettings {
 fn slow_records(
     first_order: bool,
     slow_loads: SlowLoadMotion,
-) -> ([Vec<f64>; 3], [Vec<f64>; 3], TimeDomainRecord) {
+) -> ([Vec<f64>; 3], [Vec<f64>; 3], TimeDomainRecord, CumminsModel) {
     let (six, three) = models(first_order, slow_loads);
     let duration = TRANSIENT_S + RECORD_S;
     let r6 = simulate(&six, InitialState::default(), settings(duration)).expect("6-DOF runs");
@@ -234,7 +234,7 @@ fn slow_records(
             .map(|s| s[k] * scale[k])
             .collect()
     });
-    (lf, spm, r6)
+    (lf, spm, r6, six)
 }
 
 /// Mean, σ, max of a record and their sampling errors from BATCHES batches
@@ -359,7 +359,7 @@ fn six_dof_slow_motions_equal_the_three_dof_model_in_the_same_slow_loads() {
         "the barge moves: surge {}",
         parts.eta[300][0]
     );
-    let (six, three, _) = slow_records(false, SlowLoadMotion::Total);
+    let (six, three, _, _) = slow_records(false, SlowLoadMotion::Total);
     let worst = compare("slow loads only", &six, &three);
     assert!(worst < 1.0, "worst difference {worst:.2} sampling errors");
 }
@@ -374,12 +374,21 @@ fn six_dof_slow_motions_equal_the_three_dof_model_in_the_same_slow_loads() {
 /// errors of the 3-DOF record (six 600-s batches). x_WF's own slow part
 /// (below 0.2 rad/s) must be negligible: below 1 % of the 3-DOF σ (it has
 /// none by construction but what the slow heading's modulation of H and
-/// the split's leakage leave).
+/// the split's leakage leave). The thesis' decomposition check: x_WF's σ
+/// in all six DOFs within one sampling error of σ (the batches' spread)
+/// of the frequency-domain response of the same sea components at the
+/// record's relative headings, from the database's A(ω), B(ω)
+/// (`post::wave_frequency_spectra`), not the memory fit the synthesis uses.
 ///
 /// Measured (cummins16k): worst **0.99 se** (surge mean −35.91 against
 /// −35.35 m), the slow-loads-only model's numbers to four digits (x_LF is
 /// that model); x_WF's slow part σ 0.0005 m / 0.0008 m / 0.0023° (surge,
-/// sway, yaw), its wave-frequency σ 0.235 m / 0.118 m / 0.339°. Before:
+/// sway, yaw), its wave-frequency σ 0.235 m / 0.118 m / 0.339°. x_WF's σ
+/// against the frequency domain: surge +0.025 %, sway −0.82 %, heave
+/// +0.089 %, roll +3.1 %, pitch −0.063 %, yaw −0.94 % (0.01–0.25 se; roll:
+/// its resonance, where the fit's B̂₄₄ and the database's interpolated B₄₄
+/// differ most; sway and yaw: zero at the mean 180°, from the heading's
+/// spread only). Before:
 /// with the slow loads on the total motion 24.8 se; on a Butterworth
 /// low-pass of it (`SlowLoadMotion::LowPass`, 0.2 rad/s) 2.91 se, the
 /// filter's lag (cummins16i). Cost ≈ 4 s CPU in the test profile (one hour
@@ -389,9 +398,14 @@ fn six_dof_low_pass_motions_in_waves_equal_the_three_dof_model() {
     let split = SlowLoadMotion::LowFrequencyPart {
         wave_frequency_mooring: false,
     };
-    let (six, three, r6) = slow_records(true, split);
+    let (six, three, r6, model) = slow_records(true, split);
     let worst = compare("with first-order waves", &six, &three);
     let slow_wf = wave_frequency_slow_part(&r6);
+    let z = wave_frequency_against_the_frequency_domain(&model, &r6);
+    assert!(
+        z.iter().all(|&z| z < 1.0),
+        "x_WF σ against the frequency domain: {z:?} se"
+    );
     for k in 0..3 {
         let sigma3 = std_dev(&three[k]);
         assert!(slow_wf[k][1] < 0.01 * sigma3, "x_WF slow σ {:?}", slow_wf[k]);
@@ -410,9 +424,58 @@ fn six_dof_with_the_mooring_on_the_total_pose() {
     let split = SlowLoadMotion::LowFrequencyPart {
         wave_frequency_mooring: true,
     };
-    let (six, three, r6) = slow_records(true, split);
+    let (six, three, r6, _) = slow_records(true, split);
     compare("mooring on the total pose", &six, &three);
     wave_frequency_slow_part(&r6);
+}
+
+/// The thesis' decomposition check: σ of x_WF over the analysed hour
+/// against the frequency-domain response of the same sea,
+/// σ_k² = Σ_h w_h Σ_i ½ζ_i² |H_k(ω_i, β_h)|², H from the database's A(ω),
+/// B(ω) (`post::wave_frequency_spectra` with a unit spectrum: not the
+/// state-space fit the synthesis uses), w_h the record's distribution of
+/// the relative heading β = 180° − ψ_LF in 1° bins.
+fn wave_frequency_against_the_frequency_domain(model: &CumminsModel, r6: &TimeDomainRecord) -> [f64; 6] {
+    struct Unit;
+    impl moorsim_core::environment::SpectralDensity for Unit {
+        fn density(&self, _omega_rad_s: f64) -> f64 {
+            1.0
+        }
+        fn band_rad_s(&self) -> (f64, f64) {
+            (0.0, f64::INFINITY)
+        }
+    }
+    let start = (TRANSIENT_S / OUT_S).round() as usize;
+    let n = (RECORD_S / OUT_S).round() as usize;
+    let mut bins = std::collections::BTreeMap::<i64, f64>::new();
+    for t in start..start + n {
+        let psi_lf = r6.eta[t][5] - r6.wave_frequency[t][5];
+        let beta_deg = 180.0 - psi_lf.to_degrees();
+        *bins.entry(beta_deg.round() as i64).or_default() += 1.0 / n as f64;
+    }
+    let headings: Vec<(f64, f64)> = bins.iter().map(|(b, w)| ((*b as f64).to_radians(), *w)).collect();
+    let spectrum = PiersonMoskowitz::new(3.0, WavePeriod::Peak(9.0)).expect("spectrum");
+    let sea = SynthesisedSea::long_crested(&spectrum, &SynthesisOptions::new(100, RECORD_S, 7)).expect("sea");
+    let comps = &sea.components().components;
+    let omega: Vec<f64> = comps.iter().map(|c| c.omega_rad_s).collect();
+    let at_g = move_reference_point(&database(), model.cog_m).expect("move");
+    let h2 = wave_frequency_spectra(model, &at_g, &Unit, &headings, &omega).expect("reference");
+    std::array::from_fn(|k| {
+        let reference: f64 = comps
+            .iter()
+            .zip(&h2.density)
+            .map(|(c, s)| 0.5 * c.amplitude_m * c.amplitude_m * s[k])
+            .sum::<f64>()
+            .sqrt();
+        let x: Vec<f64> = r6.wave_frequency[start..start + n].iter().map(|e| e[k]).collect();
+        let ([_, ours, _], [_, se, _]) = statistics(&x);
+        let z = (ours - reference).abs() / se;
+        println!(
+            "x_WF dof {k}: σ {ours:.5e} against the frequency domain {reference:.5e} ({:+.3} %, sampling error {se:.3e}: {z:.2} se)",
+            100.0 * (ours / reference - 1.0)
+        );
+        z
+    })
 }
 
 /// The slow content of x_WF (below 0.2 rad/s) after the transient: mean

@@ -401,6 +401,12 @@ fn six_dof_low_pass_motions_in_waves_equal_the_three_dof_model() {
     let (six, three, r6, model) = slow_records(true, split);
     let worst = compare("with first-order waves", &six, &three);
     let slow_wf = wave_frequency_slow_part(&r6);
+    // A decomposition made from other first-order loads is refused (here
+    // the loads' ramp changed after `decompose_wave_frequency`).
+    let mut stale = model.clone();
+    stale.waves.as_mut().expect("waves").ramp_s = 0.0;
+    let err = simulate(&stale, InitialState::default(), settings(10.0)).expect_err("refused");
+    assert!(err.to_string().contains("decompose_wave_frequency"), "{err}");
     let z = wave_frequency_against_the_frequency_domain(&model, &r6);
     assert!(
         z.iter().all(|&z| z < 1.0),

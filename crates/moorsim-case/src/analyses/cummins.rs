@@ -31,7 +31,7 @@ use moorsim_waves::synthesis::{SynthesisOptions, SynthesisedSea};
 use moorsim_waves::{WaveComponents, spectrum::Spectrum};
 
 use super::build::{self, at, non_negative, positive};
-use crate::case::schema_cummins::{CumminsSpec, MemorySpec};
+use crate::case::schema_cummins::{CumminsSpec, MemorySpec, SlowLoadsSpec};
 use crate::case::{Case, LoadCase};
 use crate::output::{write_columns, write_json};
 use crate::plot::{LinePlot, Series};
@@ -419,6 +419,20 @@ struct Runs {
     warnings: Vec<String>,
 }
 
+/// `slow_loads` and `wave_frequency_mooring`: Some(the decomposition's
+/// wave-frequency mooring) with `slow_loads = "low-frequency-part"`.
+fn decomposition(case: &Case, lc: &LoadCase, spec: &CumminsSpec) -> Result<Option<bool>> {
+    match (spec.slow_loads.unwrap_or(SlowLoadsSpec::Total), spec.wave_frequency_mooring) {
+        (SlowLoadsSpec::LowFrequencyPart, m) => Ok(Some(m.unwrap_or(false))),
+        (SlowLoadsSpec::Total, None) => Ok(None),
+        (SlowLoadsSpec::Total, Some(_)) => bail!(case.key_error(
+            lc,
+            &key("wave_frequency_mooring"),
+            "applies only with slow_loads = \"low-frequency-part\" (the LF/WF decomposition): remove it or set slow_loads"
+        )),
+    }
+}
+
 fn run_seeds(
     case: &Case,
     lc: &LoadCase,
@@ -447,6 +461,9 @@ fn run_seeds(
             if spec.regular_wave.is_none() && spec.slow_drift.unwrap_or(true) {
                 m.drift = Some(slow_drift(case, lc, db, s, eta0)?);
             }
+        }
+        if let Some(mooring) = decomposition(case, lc, spec)? {
+            at(case, lc, KEY, m.decompose_wave_frequency(mooring))?;
         }
         let settings = SimulationSettings {
             mooring: post::DEFAULT_MOORING_UPDATE,
@@ -597,6 +614,9 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -
         "mpm_fits": "peaks: the largest value between mean up-crossings, N of them; rayleigh: mean + sigma sqrt(2 ln N); weibull: the upper half of the peak excesses, least squares of ln(excess) on ln(-ln(1 - F)), F = (i - 0.3)/(N + 0.4), mpm = mean + alpha (ln N)^(1/beta), refused (weibull_note) below 10 tail peaks or r2 < 0.9; both take the peaks as independent, so for a slow record with wave-frequency peaks they lie above the mode of the record maxima; gumbel: method of moments over the seeds' maxima (>= 3 seeds), mpm = location",
     });
     // Present only when they apply (summary.json holds no nulls).
+    if let Some(mooring) = decomposition(case, lc, &spec)? {
+        summary["slow_loads"] = json!({ "model": "low-frequency-part", "wave_frequency_mooring": mooring });
+    }
     if spec.regular_wave.is_none() {
         summary["seeds"] = json!(seeds);
     }
@@ -976,4 +996,40 @@ fn regular_response(run: &Run, omega: f64, amplitude: f64, transient: f64, durat
     Ok(
         json!({ "omega_rad_s": omega, "amplitude_m": amplitude, "periods_fitted": n_periods, "response": out }),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::FileSource;
+
+    /// The case and its first load case's `[analysis.cummins]`.
+    fn parsed(extra: &str) -> anyhow::Result<(Case, CumminsSpec)> {
+        let text = format!("[analysis.cummins]\nduration_s = 100.0\n{extra}");
+        let case = Case::parse("case.toml", "case", &text, FileSource::Disk(".".into()))?;
+        let spec = case.load_cases[0].spec.analysis.cummins.clone().expect("cummins");
+        Ok((case, spec))
+    }
+
+    #[test]
+    fn slow_loads_selects_the_decomposition_and_refuses_a_stray_mooring_flag() {
+        let check = |extra: &str| {
+            let (case, spec) = parsed(extra).expect("parses");
+            decomposition(&case, &case.load_cases[0], &spec).map_err(|e| e.to_string())
+        };
+        assert_eq!(check(""), Ok(None));
+        assert_eq!(check("slow_loads = \"total\"\n"), Ok(None));
+        assert_eq!(check("slow_loads = \"low-frequency-part\"\n"), Ok(Some(false)));
+        assert_eq!(
+            check("slow_loads = \"low-frequency-part\"\nwave_frequency_mooring = true\n"),
+            Ok(Some(true))
+        );
+        let e = check("wave_frequency_mooring = true\n").unwrap_err();
+        assert!(
+            e.contains("analysis.cummins.wave_frequency_mooring") && e.contains("low-frequency-part"),
+            "{e}"
+        );
+        let e = parsed("slow_loads = \"low-pass\"\n").unwrap_err().to_string();
+        assert!(e.contains("analysis.cummins.slow_loads"), "{e}");
+    }
 }

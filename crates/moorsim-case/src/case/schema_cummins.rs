@@ -14,6 +14,16 @@ pub enum MemorySpec {
     Direct,
 }
 
+/// Which motion the slow loads see (`slow_loads`).
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum SlowLoadsSpec {
+    /// The total motion (the default).
+    Total,
+    /// The thesis' LF/WF decomposition (`SlowLoadMotion::LowFrequencyPart`).
+    LowFrequencyPart,
+}
+
 /// A named body point whose motion is written out.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -70,4 +80,8 @@ pub struct CumminsSpec {
     pub roll_damping_quadratic_n_m_s2: Option<f64>,
     pub surge_drift_damping_n_s_m: Option<f64>,
     pub tabulate_lines: Option<bool>,
+    /// Which motion the slow loads see (default total).
+    pub slow_loads: Option<SlowLoadsSpec>,
+    /// With `slow_loads = "low-frequency-part"`: the mooring on the total pose.
+    pub wave_frequency_mooring: Option<bool>,
 }

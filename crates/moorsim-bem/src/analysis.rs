@@ -372,7 +372,7 @@ pub(crate) fn gauss_velocities_from_all_panels(
             })
         })
         .collect();
-    let field = crate::solver::field_at_points(body, fs, settings, &xs, &reflected);
+    let field = crate::solver::velocity_at_points(body, fs, settings, &xs, &reflected);
     let np = sigma.len();
     let velocity = (0..np)
         .map(|p| {
@@ -382,7 +382,7 @@ pub(crate) fn gauss_velocities_from_all_panels(
                 let f = &field[r * np + p];
                 for e in 0..body.n_body {
                     for q in 0..4 {
-                        let u = f[4 * e + q].1;
+                        let u = f[4 * e + q];
                         v[r * ne + e][q] = [u[0] * s[0], u[1] * s[1], u[2]];
                     }
                 }

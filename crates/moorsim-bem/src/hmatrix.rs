@@ -145,15 +145,21 @@ impl ClusterTree {
     /// (min diam ≤ η dist) as they are reached from the root, and the
     /// inadmissible pairs of leaves.
     pub fn blocks(&self, eta: f64) -> Vec<BlockIndex> {
+        self.blocks_with(self, eta)
+    }
+
+    /// The blocks of the rectangular matrix whose rows are this tree's points
+    /// and whose columns are `cols`' points (the same rule as [`ClusterTree::blocks`]).
+    pub fn blocks_with(&self, cols: &ClusterTree, eta: f64) -> Vec<BlockIndex> {
         let mut out = Vec::new();
-        if !self.clusters.is_empty() {
-            self.partition(0, 0, eta, &mut out);
+        if !self.clusters.is_empty() && !cols.clusters.is_empty() {
+            self.partition(cols, 0, 0, eta, &mut out);
         }
         out
     }
 
-    fn partition(&self, r: usize, c: usize, eta: f64, out: &mut Vec<BlockIndex>) {
-        let (a, b) = (&self.clusters[r], &self.clusters[c]);
+    fn partition(&self, cols: &ClusterTree, r: usize, c: usize, eta: f64, out: &mut Vec<BlockIndex>) {
+        let (a, b) = (&self.clusters[r], &cols.clusters[c]);
         if a.is_empty() || b.is_empty() {
             return;
         }
@@ -171,12 +177,12 @@ impl ClusterTree {
                 cols: c,
                 admissible: false,
             }),
-            (Some(ra), None) => ra.iter().for_each(|&x| self.partition(x, c, eta, out)),
-            (None, Some(cb)) => cb.iter().for_each(|&y| self.partition(r, y, eta, out)),
+            (Some(ra), None) => ra.iter().for_each(|&x| self.partition(cols, x, c, eta, out)),
+            (None, Some(cb)) => cb.iter().for_each(|&y| self.partition(cols, r, y, eta, out)),
             (Some(ra), Some(cb)) => {
                 for &x in &ra {
                     for &y in &cb {
-                        self.partition(x, y, eta, out);
+                        self.partition(cols, x, y, eta, out);
                     }
                 }
             }
@@ -624,6 +630,101 @@ impl HMatrix {
     }
 }
 
+/// The products yₚ = Aₚ x of `q` rectangular matrices (rows: the points of
+/// `rows`, columns: the points of `cols`, entries (i, j) in original indices
+/// written by `entry(i, j, out)` to out[p], p < q) with `x` (columns × nrhs,
+/// original indices), without storing the matrices: block by block of the
+/// partition [`ClusterTree::blocks_with`] (admissibility η), a far block by
+/// [`aca`] to relative accuracy `tolerance` (k (m + n) entries evaluated
+/// instead of m n) and multiplied as Uₚ (Vᵀ x), a near block evaluated densely;
+/// blocks in parallel. For an operator applied once (e.g. the field of known
+/// densities at many points), where building an [`HMatrix`] would be wasted.
+pub fn compressed_product(
+    rows: &ClusterTree,
+    cols: &ClusterTree,
+    eta: f64,
+    tolerance: f64,
+    q: usize,
+    entry: impl Fn(usize, usize, &mut [C]) + Sync,
+    x: &Mat<C>,
+) -> Vec<Mat<C>> {
+    let (nrow, nr) = (rows.perm.len(), x.ncols());
+    let one = C::new(1.0, 0.0);
+    let seq = faer::Par::Seq;
+    let parts: Vec<(usize, Mat<C>)> = rows
+        .blocks_with(cols, eta)
+        .par_iter()
+        .map(|b| {
+            let (rc, cc) = (&rows.clusters[b.rows], &cols.clusters[b.cols]);
+            let (ri, ci) = (&rows.perm[rc.start..rc.end], &cols.perm[cc.start..cc.end]);
+            let (m, k) = (ri.len(), ci.len());
+            let xs = Mat::<C>::from_fn(k, nr, |j, c| x[(ci[j], c)]);
+            let mut y = Mat::<C>::zeros(q * m, nr);
+            let mut e = vec![ZERO; q];
+            let mut dense = |y: &mut Mat<C>| {
+                let mut a = Mat::<C>::zeros(q * m, k);
+                for (jj, &j) in ci.iter().enumerate() {
+                    for (ii, &i) in ri.iter().enumerate() {
+                        entry(i, j, &mut e);
+                        for (p, v) in e.iter().enumerate() {
+                            a[(p * m + ii, jj)] = *v;
+                        }
+                    }
+                }
+                matmul(y.as_mut(), Accum::Replace, a.as_ref(), xs.as_ref(), one, seq);
+            };
+            let low_rank = if b.admissible {
+                let mut e1 = vec![ZERO; q];
+                let mut e2 = vec![ZERO; q];
+                let row = |ii: usize, out: &mut [C]| {
+                    for (jj, &j) in ci.iter().enumerate() {
+                        entry(ri[ii], j, &mut e1);
+                        for (p, v) in e1.iter().enumerate() {
+                            out[p * k + jj] = *v;
+                        }
+                    }
+                };
+                let col = |jj: usize, out: &mut [C]| {
+                    for (ii, &i) in ri.iter().enumerate() {
+                        entry(i, ci[jj], &mut e2);
+                        for (p, v) in e2.iter().enumerate() {
+                            out[p * m + ii] = *v;
+                        }
+                    }
+                };
+                aca(m, k, q, row, col, tolerance, m * k / (m + k))
+            } else {
+                None
+            };
+            match low_rank {
+                Some(lr) => {
+                    let u = Mat::<C>::from_fn(q * m, lr.rank(), |a, l| lr.u[l][a]);
+                    let v = Mat::<C>::from_fn(k, lr.rank(), |a, l| lr.v[l][a]);
+                    let mut t = Mat::<C>::zeros(lr.rank(), nr);
+                    matmul(t.as_mut(), Accum::Replace, v.transpose(), xs.as_ref(), one, seq);
+                    matmul(y.as_mut(), Accum::Replace, u.as_ref(), t.as_ref(), one, seq);
+                }
+                None => dense(&mut y),
+            }
+            crate::iterative::clear_upper_simd_state();
+            (b.rows, y)
+        })
+        .collect();
+    let mut out: Vec<Mat<C>> = (0..q).map(|_| Mat::<C>::zeros(nrow, nr)).collect();
+    for (cluster, y) in parts {
+        let rc = &rows.clusters[cluster];
+        let m = rc.len();
+        for (p, o) in out.iter_mut().enumerate() {
+            for c in 0..nr {
+                for ii in 0..m {
+                    o[(rows.perm[rc.start + ii], c)] += y[(p * m + ii, c)];
+                }
+            }
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -803,5 +904,50 @@ mod tests {
         );
         assert!(h.apply(0, &x.subrows(1, n - 1).to_owned()).is_err());
         assert!(h.apply(2, &x).is_err());
+    }
+
+    /// The rectangular product without storage against the dense sums: the
+    /// gradient kernel from 1600 sources to 900 targets on a second, shifted
+    /// cloud (some blocks far, some near), three columns; relative 2-norm
+    /// within 10 ε as above (ACA 1e-6), and some blocks far (the low-rank path taken).
+    #[test]
+    fn compressed_product_matches_the_dense_product() {
+        let src = cloud(40);
+        let tgt: Vec<[f64; 3]> = cloud(30)
+            .into_iter()
+            .map(|p| [0.9 * p[0] + 3.0, 0.8 * p[1], p[2] - 0.3])
+            .collect();
+        let k = 0.3;
+        let kernel = |i: usize, j: usize| {
+            let d: [f64; 3] = std::array::from_fn(|c| tgt[i][c] - src[j][c]);
+            let r = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            let g = C::from_polar(1.0 / r, k * r);
+            [g, g * C::new(-1.0 / r, k) * (d[0] / r)]
+        };
+        let (rows, cols) = (ClusterTree::new(&tgt, 32).unwrap(), ClusterTree::new(&src, 32).unwrap());
+        assert!(rows.blocks_with(&cols, 1.5).iter().any(|b| b.admissible));
+        let x = Mat::<C>::from_fn(src.len(), 3, |j, c| {
+            C::new((j as f64 * 0.37 + c as f64).sin(), (j as f64 * 0.11).cos())
+        });
+        let y = compressed_product(
+            &rows,
+            &cols,
+            1.5,
+            1e-6,
+            2,
+            |i, j, out| out.copy_from_slice(&kernel(i, j)),
+            &x,
+        );
+        for (q, yq) in y.iter().enumerate() {
+            let (mut err, mut norm) = (0.0, 0.0);
+            for c in 0..3 {
+                for i in 0..tgt.len() {
+                    let exact: C = (0..src.len()).map(|j| kernel(i, j)[q] * x[(j, c)]).sum();
+                    err += (exact - yq[(i, c)]).norm_sqr();
+                    norm += exact.norm_sqr();
+                }
+            }
+            assert!((err / norm).sqrt() < 1e-5, "matrix {q}: {}", (err / norm).sqrt());
+        }
     }
 }

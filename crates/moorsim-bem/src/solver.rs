@@ -862,10 +862,8 @@ pub fn assemble_with_rhs(
     let np = body.n_parities();
     let nimg = body.images.len();
     let potential_formulation = settings.formulation == Formulation::Potential;
-    if let Some(c) = settings.compression {
-        if !potential_formulation && ne >= c.min_unknowns.max(settings.iterative_min_unknowns) {
-            return assemble_compressed(body, fs, settings, c);
-        }
+    if let Some(c) = compression_for(body, settings) {
+        return assemble_compressed(body, fs, settings, c);
     }
     let want_grad = settings.velocities && !potential_formulation;
     let table = finite_depth_table(fs, vertices(body));
@@ -1415,6 +1413,65 @@ pub fn field_at_points(
         .collect();
     (0..sigma.len())
         .map(|p| per_point.iter().map(|v| v[p]).collect())
+        .collect()
+}
+
+/// The compression settings the assembly of `body` uses ([`SolverSettings::compression`]:
+/// source formulation, at least `min_unknowns` and the GMRES threshold of
+/// elements per parity), None for the dense path.
+pub(crate) fn compression_for(body: &BemBody, settings: &SolverSettings) -> Option<Compression> {
+    let ne = body.n_elements();
+    settings.compression.filter(|c| {
+        settings.formulation == Formulation::Source && ne >= c.min_unknowns.max(settings.iterative_min_unknowns)
+    })
+}
+
+/// The disturbance velocity at field points `points_m` of the source solutions
+/// `sigma` (per problem, per full element): the gradient of [`field_at_points`],
+/// `[problem][point]`. With compression ([`compression_for`]) the operator
+/// (points × full elements, the same entries) is applied block by block, the
+/// far blocks by ACA ([`crate::hmatrix::compressed_product`]; a cluster tree on
+/// the points and one on the element centroids), without being stored.
+pub(crate) fn velocity_at_points(
+    body: &BemBody,
+    fs: FreeSurface,
+    settings: &SolverSettings,
+    points_m: &[[f64; 3]],
+    sigma: &[Vec<C>],
+) -> Vec<Vec<[C; 3]>> {
+    let dense = || {
+        field_at_points(body, fs, settings, points_m, sigma)
+            .into_iter()
+            .map(|f| f.into_iter().map(|(_, v)| v).collect())
+            .collect()
+    };
+    let Some(c) = compression_for(body, settings) else {
+        return dense();
+    };
+    let centroids: Vec<[f64; 3]> = body.elements.iter().map(|e| e.flat.centroid).collect();
+    // the trees fail only for settings the compressed assembly already refused
+    // (leaf size 0) or for points that are not finite: then the dense sum
+    let (Ok(rows), Ok(cols)) = (
+        crate::hmatrix::ClusterTree::new(points_m, c.leaf_size),
+        crate::hmatrix::ClusterTree::new(&centroids, c.leaf_size),
+    ) else {
+        return dense();
+    };
+    let gauss: Vec<[([f64; 3], f64); 4]> = body.elements.iter().map(|e| gauss_points_2x2(&e.flat)).collect();
+    let table = finite_depth_table(fs, vertices(body).chain(points_m));
+    let table = table.as_ref();
+    let x = Mat::<C>::from_fn(body.elements.len(), sigma.len(), |j, k| sigma[k][j]);
+    let entry = |i: usize, j: usize, out: &mut [C]| {
+        let el = &body.elements[j].flat;
+        out.copy_from_slice(&kernel(points_m[i], false, el, &gauss[j], fs, table, settings).grad_field);
+    };
+    let v = crate::hmatrix::compressed_product(&rows, &cols, c.eta, c.tolerance, 3, entry, &x);
+    (0..sigma.len())
+        .map(|k| {
+            (0..points_m.len())
+                .map(|i| [v[0][(i, k)], v[1][(i, k)], v[2][(i, k)]])
+                .collect()
+        })
         .collect()
 }
 

@@ -336,6 +336,74 @@ pub fn aca(
     }
 }
 
+/// The low-rank block A = U Vᵀ of `q` stacked matrices (U q m × r, V n × r)
+/// at its smallest rank (rounded addition, Hackbusch 2015 §2.6): V = Q_V R_V,
+/// each matrix p's rows of U scaled by 1/‖Aₚ‖_F (‖Aₚ‖_F = ‖Uₚ R_Vᵀ‖_F), the
+/// scaled U = Q_U R_U, the SVD R_U R_Vᵀ = W Σ Zᴴ truncated where the tail
+/// (Σ_{l ≥ k} σₗ²)^½ ≤ ε (so every matrix keeps relative Frobenius accuracy
+/// ε): U′ = diag(‖Aₚ‖) Q_U W_k Σ_k, V′ = Q_V conj(Z_k). None if the SVD fails.
+fn recompress(u: &Mat<C>, v: &Mat<C>, q: usize, tolerance: f64) -> Option<(Mat<C>, Mat<C>)> {
+    let (qm, r) = (u.nrows(), u.ncols());
+    if r == 0 || q == 0 {
+        return None;
+    }
+    let m = qm / q;
+    let one = C::new(1.0, 0.0);
+    let seq = faer::Par::Seq;
+    let qr_v = v.qr();
+    let (qv, rv) = (qr_v.compute_thin_Q(), qr_v.thin_R().to_owned());
+    let mut ur = Mat::<C>::zeros(qm, rv.nrows());
+    matmul(ur.as_mut(), Accum::Replace, u.as_ref(), rv.transpose(), one, seq);
+    let norms: Vec<f64> = (0..q).map(|p| ur.subrows(p * m, m).norm_l2()).collect();
+    let scaled = Mat::<C>::from_fn(qm, r, |a, l| {
+        let n = norms[a / m];
+        if n > 0.0 { u[(a, l)] / n } else { ZERO }
+    });
+    let qr_u = scaled.qr();
+    let (qu, ru) = (qr_u.compute_thin_Q(), qr_u.thin_R().to_owned());
+    let mut core = Mat::<C>::zeros(ru.nrows(), rv.nrows());
+    matmul(
+        core.as_mut(),
+        Accum::Replace,
+        ru.as_ref(),
+        rv.transpose(),
+        one,
+        seq,
+    );
+    let svd = core.thin_svd().ok()?;
+    let sigma: Vec<f64> = svd.S().column_vector().iter().map(|x| x.norm()).collect();
+    let mut tail = 0.0;
+    let mut keep = sigma.len();
+    while keep > 0 && tail + sigma[keep - 1].powi(2) <= tolerance * tolerance {
+        tail += sigma[keep - 1].powi(2);
+        keep -= 1;
+    }
+    let mut us = Mat::<C>::zeros(qm, keep);
+    let ws = Mat::<C>::from_fn(svd.U().nrows(), keep, |a, l| svd.U()[(a, l)] * sigma[l]);
+    matmul(us.as_mut(), Accum::Replace, qu.as_ref(), ws.as_ref(), one, seq);
+    for a in 0..qm {
+        let n = norms[a / m];
+        for l in 0..keep {
+            us[(a, l)] *= n;
+        }
+    }
+    let zc = Mat::<C>::from_fn(svd.V().nrows(), keep, |a, l| svd.V()[(a, l)].conj());
+    let mut vs = Mat::<C>::zeros(v.nrows(), keep);
+    matmul(vs.as_mut(), Accum::Replace, qv.as_ref(), zc.as_ref(), one, seq);
+    Some((us, vs))
+}
+
+/// Column l of the factors [U₀, U₁, …] as (term, column of that term).
+fn split_rank(parts: &[LowRank], mut l: usize) -> (usize, usize) {
+    for (t, p) in parts.iter().enumerate() {
+        if l < p.rank() {
+            return (t, l);
+        }
+        l -= p.rank();
+    }
+    (parts.len(), 0)
+}
+
 fn sq(a: &[C]) -> f64 {
     a.iter().map(|x| x.norm_sqr()).sum()
 }
@@ -446,6 +514,146 @@ impl HMatrix {
             })
             .collect();
         HMatrix { tree, blocks, n, q }
+    }
+
+    /// `groups` sets of `q` matrices over one tree (e.g. the parities of a
+    /// body with symmetry planes) built together, every entry evaluated once:
+    /// a near block's entries of every group by `near(i, j, out)` (out[g q + p]
+    /// = matrix p of group g); a far block as a sum of `terms` kernels (e.g.
+    /// the direct and the image source), each by one [`aca`] of its q
+    /// matrices from `far(i, j, t, out)` (out[p]), group g's block
+    /// Σₜ sign(g, t) Uₜ Vₜᵀ = [sign(g, 0) U₀, …] [V₀, …]ᵀ, stored as one
+    /// low-rank block (densely when that rank exceeds m n / (m + n)).
+    #[allow(clippy::too_many_arguments)]
+    pub fn new_groups(
+        tree: ClusterTree,
+        eta: f64,
+        tolerance: f64,
+        q: usize,
+        groups: usize,
+        terms: usize,
+        sign: impl Fn(usize, usize) -> f64 + Sync,
+        near: impl Fn(usize, usize, &mut [C]) + Sync,
+        far: impl Fn(usize, usize, usize, &mut [C]) + Sync,
+    ) -> Vec<HMatrix> {
+        let n = tree.perm.len();
+        let index = tree.blocks(eta);
+        let per_block: Vec<Vec<Block>> = index
+            .par_iter()
+            .map(|b| {
+                let (rc, cc) = (&tree.clusters[b.rows], &tree.clusters[b.cols]);
+                let (ri, ci) = (&tree.perm[rc.start..rc.end], &tree.perm[cc.start..cc.end]);
+                let (m, k) = (ri.len(), ci.len());
+                let dense_all = || {
+                    let mut e = vec![ZERO; groups * q];
+                    let mut a: Vec<Mat<C>> = (0..groups).map(|_| Mat::<C>::zeros(q * m, k)).collect();
+                    for (jj, &j) in ci.iter().enumerate() {
+                        for (ii, &i) in ri.iter().enumerate() {
+                            near(i, j, &mut e);
+                            for (g, ag) in a.iter_mut().enumerate() {
+                                for p in 0..q {
+                                    ag[(p * m + ii, jj)] = e[g * q + p];
+                                }
+                            }
+                        }
+                    }
+                    a.into_iter()
+                        .map(|a| Block::Dense {
+                            rows: b.rows,
+                            cols: b.cols,
+                            a,
+                        })
+                        .collect::<Vec<_>>()
+                };
+                if !b.admissible {
+                    return dense_all();
+                }
+                let max_rank = m * k / (m + k);
+                let mut parts = Vec::with_capacity(terms);
+                for t in 0..terms {
+                    let mut e1 = vec![ZERO; q];
+                    let mut e2 = vec![ZERO; q];
+                    let row = |ii: usize, out: &mut [C]| {
+                        for (jj, &j) in ci.iter().enumerate() {
+                            far(ri[ii], j, t, &mut e1);
+                            for (p, v) in e1.iter().enumerate() {
+                                out[p * k + jj] = *v;
+                            }
+                        }
+                    };
+                    let col = |jj: usize, out: &mut [C]| {
+                        for (ii, &i) in ri.iter().enumerate() {
+                            far(i, ci[jj], t, &mut e2);
+                            for (p, v) in e2.iter().enumerate() {
+                                out[p * m + ii] = *v;
+                            }
+                        }
+                    };
+                    match aca(m, k, q, row, col, tolerance, max_rank) {
+                        Some(lr) => parts.push(lr),
+                        None => return dense_all(),
+                    }
+                }
+                let rank: usize = parts.iter().map(LowRank::rank).sum();
+                let v = Mat::<C>::from_fn(k, rank, |a, l| {
+                    let (t, l) = split_rank(&parts, l);
+                    parts[t].v[l][a]
+                });
+                (0..groups)
+                    .map(|g| {
+                        let u = Mat::<C>::from_fn(q * m, rank, |a, l| {
+                            let (t, l) = split_rank(&parts, l);
+                            parts[t].u[l][a] * sign(g, t)
+                        });
+                        let (u, v) = if terms > 1 {
+                            recompress(&u, &v, q, tolerance).unwrap_or((u, v.clone()))
+                        } else {
+                            (u, v.clone())
+                        };
+                        let rank = u.ncols();
+                        if rank > max_rank {
+                            let mut a = Mat::<C>::zeros(q * m, k);
+                            let one = C::new(1.0, 0.0);
+                            matmul(
+                                a.as_mut(),
+                                Accum::Replace,
+                                u.as_ref(),
+                                v.transpose(),
+                                one,
+                                faer::Par::Seq,
+                            );
+                            Block::Dense {
+                                rows: b.rows,
+                                cols: b.cols,
+                                a,
+                            }
+                        } else {
+                            Block::LowRank {
+                                rows: b.rows,
+                                cols: b.cols,
+                                u,
+                                v,
+                            }
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut blocks: Vec<Vec<Block>> = (0..groups).map(|_| Vec::with_capacity(index.len())).collect();
+        for bs in per_block {
+            for (g, b) in bs.into_iter().enumerate() {
+                blocks[g].push(b);
+            }
+        }
+        blocks
+            .into_iter()
+            .map(|blocks| HMatrix {
+                tree: tree.clone(),
+                blocks,
+                n,
+                q,
+            })
+            .collect()
     }
 
     /// Number of rows (= columns) of each matrix.
@@ -924,7 +1132,10 @@ mod tests {
             let g = C::from_polar(1.0 / r, k * r);
             [g, g * C::new(-1.0 / r, k) * (d[0] / r)]
         };
-        let (rows, cols) = (ClusterTree::new(&tgt, 32).unwrap(), ClusterTree::new(&src, 32).unwrap());
+        let (rows, cols) = (
+            ClusterTree::new(&tgt, 32).unwrap(),
+            ClusterTree::new(&src, 32).unwrap(),
+        );
         assert!(rows.blocks_with(&cols, 1.5).iter().any(|b| b.admissible));
         let x = Mat::<C>::from_fn(src.len(), 3, |j, c| {
             C::new((j as f64 * 0.37 + c as f64).sin(), (j as f64 * 0.11).cos())

@@ -767,9 +767,10 @@ struct PairContext<'a> {
 }
 
 impl PairContext<'_> {
-    /// The entries of (collocation i, source column e) summed over all images
-    /// per parity, with the jump: [parity][system, potential, ∂/∂x, ∂/∂y, ∂/∂z].
-    fn general(&self, i: usize, e: usize) -> [[C; 5]; 4] {
+    /// The entries of (collocation i, source column e) of image m alone (the
+    /// source panel R_m c_e), without parity signs or jump: [system, potential,
+    /// ∂/∂x, ∂/∂y, ∂/∂z] (the gradient zero unless wanted).
+    fn image_entries(&self, i: usize, e: usize, m: usize) -> [C; 5] {
         let PairContext {
             body,
             gauss,
@@ -779,42 +780,50 @@ impl PairContext<'_> {
             want_grad,
         } = *self;
         let potential_formulation = settings.formulation == Formulation::Potential;
-        let (nimg, np) = (body.images.len(), body.n_parities());
         let pi = &body.elements[i].flat;
         let x = pi.centroid;
-        let n = pi.normal;
+        let j = body.full_index(m, e);
+        let src = &body.elements[j].flat;
+        let is_self = m == 0 && e == i;
+        let kv = kernel(x, is_self, src, &gauss[j], fs, table, settings);
+        let mut rankine = kv.rankine;
+        if settings.panel_averaged_potential && !potential_formulation {
+            // Rankine potential averaged over the collocation panel (2×2 Gauss)
+            // instead of its centroid value, for near source panels.
+            let r = norm(sub(x, src.centroid));
+            if r < settings.near_field_ratio * src.radius.max(pi.radius) {
+                rankine = rankine_average(&gauss[i], src, &gauss[j], fs, settings);
+            }
+        }
+        let (sys, phi, g) = entries(
+            &kv,
+            rankine,
+            pi.normal,
+            src.normal,
+            potential_formulation,
+            i >= body.n_body,
+            e >= body.n_body,
+        );
+        if want_grad {
+            [sys, phi, g[0], g[1], g[2]]
+        } else {
+            [sys, phi, ZERO, ZERO, ZERO]
+        }
+    }
+
+    /// The entries of (collocation i, source column e) summed over all images
+    /// per parity, with the jump: [parity][system, potential, ∂/∂x, ∂/∂y, ∂/∂z].
+    fn general(&self, i: usize, e: usize) -> [[C; 5]; 4] {
+        let body = self.body;
+        let potential_formulation = self.settings.formulation == Formulation::Potential;
+        let (nimg, np) = (body.images.len(), body.n_parities());
         let mut acc = [[ZERO; 5]; 4];
         for m in 0..nimg {
-            let j = body.full_index(m, e);
-            let src = &body.elements[j].flat;
-            let is_self = m == 0 && e == i;
-            let kv = kernel(x, is_self, src, &gauss[j], fs, table, settings);
-            let mut rankine = kv.rankine;
-            if settings.panel_averaged_potential && !potential_formulation {
-                // Rankine potential averaged over the collocation panel (2×2 Gauss)
-                // instead of its centroid value, for near source panels.
-                let r = norm(sub(x, src.centroid));
-                if r < settings.near_field_ratio * src.radius.max(pi.radius) {
-                    rankine = rankine_average(&gauss[i], src, &gauss[j], fs, settings);
-                }
-            }
-            let (sys, phi, g) = entries(
-                &kv,
-                rankine,
-                n,
-                src.normal,
-                potential_formulation,
-                i >= body.n_body,
-                e >= body.n_body,
-            );
+            let t = self.image_entries(i, e, m);
             for (p, a) in acc.iter_mut().enumerate().take(np) {
                 let s = body.parity_sign(p, m);
-                a[0] += sys * s;
-                a[1] += phi * s;
-                if want_grad {
-                    for k in 0..3 {
-                        a[2 + k] += g[k] * s;
-                    }
+                for (x, y) in a.iter_mut().zip(t) {
+                    *x += y * s;
                 }
             }
         }
@@ -1230,13 +1239,25 @@ fn assemble_compressed(
     };
     let points: Vec<[f64; 3]> = body.elements[..ne].iter().map(|e| e.flat.centroid).collect();
     let tree = crate::hmatrix::ClusterTree::new(&points, c.leaf_size)?;
-    let h = (0..np)
-        .map(|p| {
-            crate::hmatrix::HMatrix::new(tree.clone(), c.eta, c.tolerance, per_parity, |i, e, out| {
-                out.copy_from_slice(&pairs.general(i, e)[p][..per_parity]);
-            })
-        })
-        .collect();
+    // near blocks: every parity from one evaluation of the pair's images;
+    // far blocks: the direct and each image kernel compressed apart (one ACA
+    // each), the parities their signed sums — every kernel value used once
+    let h = crate::hmatrix::HMatrix::new_groups(
+        tree,
+        c.eta,
+        c.tolerance,
+        per_parity,
+        np,
+        body.images.len(),
+        |p, m| body.parity_sign(p, m),
+        |i, e, out| {
+            let g = pairs.general(i, e);
+            for p in 0..np {
+                out[p * per_parity..(p + 1) * per_parity].copy_from_slice(&g[p][..per_parity]);
+            }
+        },
+        |i, e, m, out| out.copy_from_slice(&pairs.image_entries(i, e, m)[..per_parity]),
+    );
     let empty = || (0..np).map(|_| Mat::<C>::zeros(0, 0)).collect::<Vec<_>>();
     Ok(Influence {
         system: empty(),
@@ -1422,7 +1443,8 @@ pub fn field_at_points(
 pub(crate) fn compression_for(body: &BemBody, settings: &SolverSettings) -> Option<Compression> {
     let ne = body.n_elements();
     settings.compression.filter(|c| {
-        settings.formulation == Formulation::Source && ne >= c.min_unknowns.max(settings.iterative_min_unknowns)
+        settings.formulation == Formulation::Source
+            && ne >= c.min_unknowns.max(settings.iterative_min_unknowns)
     })
 }
 

@@ -10,7 +10,7 @@
 //! block-Jacobi preconditioner's largest block, default
 //! `SolverSettings::default().gmres_block_jacobi`; 0: none), COMPRESS (the
 //! far interactions compressed to this ACA tolerance, e.g. 1e-7;
-//! `moorsim_bem::Compression`, with ETA and LEAF; default dense). Prints the
+//! `moorsim_bem::Compression`, with ETA, LEAF and SPLIT=1 for `split_images`; default dense). Prints the
 //! wall time per frequency, a few coefficients and the GMRES iterations per
 //! parity. Run in the release profile:
 //! `cargo run --release -p moorsim-bem --example tanker_finite`.
@@ -85,6 +85,7 @@ fn main() {
                     eta: env("ETA", Compression::default().eta),
                     leaf_size: env("LEAF", Compression::default().leaf_size),
                     min_unknowns: 0,
+                    split_images: std::env::var("SPLIT").is_ok(),
                 }),
             ..SolverSettings::default()
         },

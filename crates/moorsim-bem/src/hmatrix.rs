@@ -393,17 +393,6 @@ fn recompress(u: &Mat<C>, v: &Mat<C>, q: usize, tolerance: f64) -> Option<(Mat<C
     Some((us, vs))
 }
 
-/// Column l of the factors [U₀, U₁, …] as (term, column of that term).
-fn split_rank(parts: &[LowRank], mut l: usize) -> (usize, usize) {
-    for (t, p) in parts.iter().enumerate() {
-        if l < p.rank() {
-            return (t, l);
-        }
-        l -= p.rank();
-    }
-    (parts.len(), 0)
-}
-
 fn sq(a: &[C]) -> f64 {
     a.iter().map(|x| x.norm_sqr()).sum()
 }
@@ -522,8 +511,11 @@ impl HMatrix {
     /// = matrix p of group g); a far block as a sum of `terms` kernels (e.g.
     /// the direct and the image source), each by one [`aca`] of its q
     /// matrices from `far(i, j, t, out)` (out[p]), group g's block
-    /// Σₜ sign(g, t) Uₜ Vₜᵀ = [sign(g, 0) U₀, …] [V₀, …]ᵀ, stored as one
-    /// low-rank block (densely when that rank exceeds m n / (m + n)).
+    /// Σₜ sign(g, t) Uₜ Vₜᵀ = [sign(g, 0) U₀, …] [V₀, …]ᵀ over the terms of
+    /// nonzero sign, recompressed ([`recompress`]) when it sums several, stored
+    /// as one low-rank block (densely when that rank exceeds m n / (m + n)).
+    /// (`terms` = `groups` with sign(g, t) = δ_gt: each group's far blocks by
+    /// their own ACA, only the near blocks shared.)
     #[allow(clippy::too_many_arguments)]
     pub fn new_groups(
         tree: ClusterTree,
@@ -594,21 +586,26 @@ impl HMatrix {
                         None => return dense_all(),
                     }
                 }
-                let rank: usize = parts.iter().map(LowRank::rank).sum();
-                let v = Mat::<C>::from_fn(k, rank, |a, l| {
-                    let (t, l) = split_rank(&parts, l);
-                    parts[t].v[l][a]
-                });
                 (0..groups)
                     .map(|g| {
-                        let u = Mat::<C>::from_fn(q * m, rank, |a, l| {
-                            let (t, l) = split_rank(&parts, l);
-                            parts[t].u[l][a] * sign(g, t)
+                        // the terms group g sums, their factors side by side
+                        let used: Vec<(usize, f64)> = (0..terms)
+                            .map(|t| (t, sign(g, t)))
+                            .filter(|&(_, s)| s != 0.0)
+                            .collect();
+                        let cols: Vec<(usize, usize, f64)> = used
+                            .iter()
+                            .flat_map(|&(t, s)| (0..parts[t].rank()).map(move |l| (t, l, s)))
+                            .collect();
+                        let u = Mat::<C>::from_fn(q * m, cols.len(), |a, c| {
+                            let (t, l, s) = cols[c];
+                            parts[t].u[l][a] * s
                         });
-                        let (u, v) = if terms > 1 {
-                            recompress(&u, &v, q, tolerance).unwrap_or((u, v.clone()))
+                        let v = Mat::<C>::from_fn(k, cols.len(), |a, c| parts[cols[c].0].v[cols[c].1][a]);
+                        let (u, v) = if used.len() > 1 {
+                            recompress(&u, &v, q, tolerance).unwrap_or((u, v))
                         } else {
-                            (u, v.clone())
+                            (u, v)
                         };
                         let rank = u.ncols();
                         if rank > max_rank {

@@ -197,6 +197,15 @@ pub struct Compression {
     pub leaf_size: usize,
     /// Systems with fewer unknowns per parity are assembled densely.
     pub min_unknowns: usize,
+    /// With symmetry planes: the far blocks of the direct and of each image
+    /// kernel compressed apart and each parity formed as their signed sum
+    /// (recompressed), so that no kernel value is computed and not used; off
+    /// (default): one ACA per parity on the parity's sums (each evaluation
+    /// computes every image, one parity kept). The near blocks of every parity
+    /// come from one evaluation either way. Off by default: on the §3 tanker it
+    /// was slower (the recompression's QR and SVD per block cost more than
+    /// the evaluations saved) and 2× less accurate (docs/performance.md).
+    pub split_images: bool,
 }
 
 impl Default for Compression {
@@ -206,6 +215,7 @@ impl Default for Compression {
             eta: 2.0,
             leaf_size: 48,
             min_unknowns: 0,
+            split_images: false,
         }
     }
 }
@@ -1240,23 +1250,32 @@ fn assemble_compressed(
     let points: Vec<[f64; 3]> = body.elements[..ne].iter().map(|e| e.flat.centroid).collect();
     let tree = crate::hmatrix::ClusterTree::new(&points, c.leaf_size)?;
     // near blocks: every parity from one evaluation of the pair's images;
-    // far blocks: the direct and each image kernel compressed apart (one ACA
-    // each), the parities their signed sums — every kernel value used once
+    // far blocks: one ACA per parity on its sums, or (split_images) the direct
+    // and each image kernel compressed apart and the parities their signed sums
+    let split = c.split_images && np > 1;
+    let terms = if split { body.images.len() } else { np };
     let h = crate::hmatrix::HMatrix::new_groups(
         tree,
         c.eta,
         c.tolerance,
         per_parity,
         np,
-        body.images.len(),
-        |p, m| body.parity_sign(p, m),
+        terms,
+        |p, t| match (split, p == t) {
+            (true, _) => body.parity_sign(p, t),
+            (false, true) => 1.0,
+            (false, false) => 0.0,
+        },
         |i, e, out| {
             let g = pairs.general(i, e);
             for p in 0..np {
                 out[p * per_parity..(p + 1) * per_parity].copy_from_slice(&g[p][..per_parity]);
             }
         },
-        |i, e, m, out| out.copy_from_slice(&pairs.image_entries(i, e, m)[..per_parity]),
+        |i, e, t, out| match split {
+            true => out.copy_from_slice(&pairs.image_entries(i, e, t)[..per_parity]),
+            false => out.copy_from_slice(&pairs.general(i, e)[t][..per_parity]),
+        },
     );
     let empty = || (0..np).map(|_| Mat::<C>::zeros(0, 0)).collect::<Vec<_>>();
     Ok(Influence {

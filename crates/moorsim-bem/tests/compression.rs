@@ -61,9 +61,9 @@ fn rel(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs())) / scale
 }
 
-/// ≈ 13 s in the test profile on a loaded machine (two solves with far- and
+/// ≈ 13 s in the test profile on a loaded machine (three solves with far- and
 /// near-field drift at 602 unknowns per parity: a smaller mesh had no far
-/// block whose rank pays).
+/// block whose rank pays; the two compressed ones ≈ 2 s each).
 #[test]
 fn compressed_solve_matches_the_dense_solve() {
     let half = vertical_cylinder(10.0, 20.0, 64, 6, 12, false, true).expect("mesh");
@@ -74,7 +74,16 @@ fn compressed_solve_matches_the_dense_solve() {
         leaf_size: 32,
         ..Compression::default()
     };
-    let h = solve(&body, Some(compression));
+    // the default (one ACA per parity) and the direct and image kernels
+    // compressed apart (`split_images`), both against the dense solve
+    let per_parity = solve(&body, Some(compression));
+    let split = solve(
+        &body,
+        Some(Compression {
+            split_images: true,
+            ..compression
+        }),
+    );
     let flat = |a: &[[f64; 6]; 6]| a.iter().flatten().copied().collect::<Vec<_>>();
     let x = |r: &FrequencyResult| {
         r.excitation[0]
@@ -84,19 +93,21 @@ fn compressed_solve_matches_the_dense_solve() {
     };
     let far = |r: &FrequencyResult| r.drift_far_field.as_ref().expect("far")[0].to_vec();
     let near = |r: &FrequencyResult| r.drift_near_field.as_ref().expect("near")[0].to_vec();
-    let errors = [
-        ("A", rel(&flat(&h.added_mass), &flat(&dense.added_mass))),
-        ("B", rel(&flat(&h.damping), &flat(&dense.damping))),
-        ("X", rel(&x(&h), &x(&dense))),
-        ("far drift", rel(&far(&h), &far(&dense))),
-        ("near drift", rel(&near(&h), &near(&dense))),
-    ];
-    println!(
-        "{} + {} elements per half: {errors:?}; logs {:?}",
-        body.n_body, body.n_lid, h.solver_log
-    );
-    for (what, e) in errors {
-        assert!(e < 1e-5, "{what}: {e:e}");
+    for (how, h) in [("per parity", &per_parity), ("split images", &split)] {
+        let errors = [
+            ("A", rel(&flat(&h.added_mass), &flat(&dense.added_mass))),
+            ("B", rel(&flat(&h.damping), &flat(&dense.damping))),
+            ("X", rel(&x(h), &x(&dense))),
+            ("far drift", rel(&far(h), &far(&dense))),
+            ("near drift", rel(&near(h), &near(&dense))),
+        ];
+        println!(
+            "{how}: {} + {} elements per half: {errors:?}; logs {:?}",
+            body.n_body, body.n_lid, h.solver_log
+        );
+        for (what, e) in errors {
+            assert!(e < 1e-5, "{how}, {what}: {e:e}");
+        }
     }
     // the far blocks are compressed: fewer entries stored than dense
     let fs = FreeSurface::Finite {

@@ -10,7 +10,8 @@
 //! block-Jacobi preconditioner's largest block, default
 //! `SolverSettings::default().gmres_block_jacobi`; 0: none), COMPRESS (the
 //! far interactions compressed to this ACA tolerance, e.g. 1e-7;
-//! `moorsim_bem::Compression`, with ETA, LEAF and SPLIT=1 for `split_images`; default dense). Prints the
+//! `moorsim_bem::Compression`, with ETA, LEAF and SPLIT=1 for `split_images`; COMPRESS=0: dense;
+//! default: `SolverSettings::default()`, compressed from 1500 elements per parity). Prints the
 //! wall time per frequency, a few coefficients and the GMRES iterations per
 //! parity. Run in the release profile:
 //! `cargo run --release -p moorsim-bem --example tanker_finite`.
@@ -77,16 +78,17 @@ fn main() {
         limits: false,
         settings: SolverSettings {
             gmres_block_jacobi: env("GMRES_BLOCK", SolverSettings::default().gmres_block_jacobi),
-            compression: std::env::var("COMPRESS")
-                .ok()
-                .and_then(|s| s.parse().ok())
-                .map(|tolerance| Compression {
+            compression: match std::env::var("COMPRESS").ok().and_then(|s| s.parse::<f64>().ok()) {
+                None => SolverSettings::default().compression,
+                Some(t) if t <= 0.0 => None,
+                Some(tolerance) => Some(Compression {
                     tolerance,
                     eta: env("ETA", Compression::default().eta),
                     leaf_size: env("LEAF", Compression::default().leaf_size),
                     min_unknowns: 0,
                     split_images: std::env::var("SPLIT").is_ok(),
                 }),
+            },
             ..SolverSettings::default()
         },
     };

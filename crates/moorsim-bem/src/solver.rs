@@ -178,10 +178,19 @@ pub struct SolverSettings {
     /// it is worse in short waves (docs/validation/bem.md).
     pub kochin_green_identity: bool,
     /// Compression of the far interactions by an H-matrix
-    /// ([`crate::hmatrix`], [`Compression`]) in the source formulation; None
-    /// (default): dense matrices.
+    /// ([`crate::hmatrix`], [`Compression`]) in the source formulation; None:
+    /// dense matrices. Default: [`Compression::default`] from
+    /// [`DEFAULT_COMPRESSION_MIN_UNKNOWNS`] elements per parity up (below it dense).
     pub compression: Option<Compression>,
 }
+
+/// The elements per parity from which [`SolverSettings::default`] compresses:
+/// on the §3 tanker the compressed frequency (far + near drift) took 10.7 s CPU
+/// against the dense 21.0 s at 1787 per parity and 39–47 s against 152 s at 4738
+/// (docs/performance.md, "profile of the compressed frequency"); below ≈ 1500 the
+/// far blocks are a small share and their ranks barely pay (the 602-element
+/// cylinder of tests/compression.rs stores 92 % of the entries).
+pub const DEFAULT_COMPRESSION_MIN_UNKNOWNS: usize = 1500;
 
 /// Settings of the compressed (H-matrix) assembly and products
 /// ([`crate::hmatrix`], docs/theory/bem.md §3): the far blocks of the system,
@@ -250,7 +259,10 @@ impl Default for SolverSettings {
             kochin_gauss_points: false,
             near_field_wave_profile: false,
             kochin_green_identity: false,
-            compression: None,
+            compression: Some(Compression {
+                min_unknowns: DEFAULT_COMPRESSION_MIN_UNKNOWNS,
+                ..Compression::default()
+            }),
         }
     }
 }

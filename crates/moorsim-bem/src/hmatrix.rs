@@ -145,15 +145,21 @@ impl ClusterTree {
     /// (min diam ≤ η dist) as they are reached from the root, and the
     /// inadmissible pairs of leaves.
     pub fn blocks(&self, eta: f64) -> Vec<BlockIndex> {
+        self.blocks_with(self, eta)
+    }
+
+    /// The blocks of the rectangular matrix whose rows are this tree's points
+    /// and whose columns are `cols`' points (the same rule as [`ClusterTree::blocks`]).
+    pub fn blocks_with(&self, cols: &ClusterTree, eta: f64) -> Vec<BlockIndex> {
         let mut out = Vec::new();
-        if !self.clusters.is_empty() {
-            self.partition(0, 0, eta, &mut out);
+        if !self.clusters.is_empty() && !cols.clusters.is_empty() {
+            self.partition(cols, 0, 0, eta, &mut out);
         }
         out
     }
 
-    fn partition(&self, r: usize, c: usize, eta: f64, out: &mut Vec<BlockIndex>) {
-        let (a, b) = (&self.clusters[r], &self.clusters[c]);
+    fn partition(&self, cols: &ClusterTree, r: usize, c: usize, eta: f64, out: &mut Vec<BlockIndex>) {
+        let (a, b) = (&self.clusters[r], &cols.clusters[c]);
         if a.is_empty() || b.is_empty() {
             return;
         }
@@ -171,12 +177,12 @@ impl ClusterTree {
                 cols: c,
                 admissible: false,
             }),
-            (Some(ra), None) => ra.iter().for_each(|&x| self.partition(x, c, eta, out)),
-            (None, Some(cb)) => cb.iter().for_each(|&y| self.partition(r, y, eta, out)),
+            (Some(ra), None) => ra.iter().for_each(|&x| self.partition(cols, x, c, eta, out)),
+            (None, Some(cb)) => cb.iter().for_each(|&y| self.partition(cols, r, y, eta, out)),
             (Some(ra), Some(cb)) => {
                 for &x in &ra {
                     for &y in &cb {
-                        self.partition(x, y, eta, out);
+                        self.partition(cols, x, y, eta, out);
                     }
                 }
             }
@@ -330,6 +336,63 @@ pub fn aca(
     }
 }
 
+/// The low-rank block A = U Vᵀ of `q` stacked matrices (U q m × r, V n × r)
+/// at its smallest rank (rounded addition, Hackbusch 2015 §2.6): V = Q_V R_V,
+/// each matrix p's rows of U scaled by 1/‖Aₚ‖_F (‖Aₚ‖_F = ‖Uₚ R_Vᵀ‖_F), the
+/// scaled U = Q_U R_U, the SVD R_U R_Vᵀ = W Σ Zᴴ truncated where the tail
+/// (Σ_{l ≥ k} σₗ²)^½ ≤ ε (so every matrix keeps relative Frobenius accuracy
+/// ε): U′ = diag(‖Aₚ‖) Q_U W_k Σ_k, V′ = Q_V conj(Z_k). None if the SVD fails.
+fn recompress(u: &Mat<C>, v: &Mat<C>, q: usize, tolerance: f64) -> Option<(Mat<C>, Mat<C>)> {
+    let (qm, r) = (u.nrows(), u.ncols());
+    if r == 0 || q == 0 {
+        return None;
+    }
+    let m = qm / q;
+    let one = C::new(1.0, 0.0);
+    let seq = faer::Par::Seq;
+    let qr_v = v.qr();
+    let (qv, rv) = (qr_v.compute_thin_Q(), qr_v.thin_R().to_owned());
+    let mut ur = Mat::<C>::zeros(qm, rv.nrows());
+    matmul(ur.as_mut(), Accum::Replace, u.as_ref(), rv.transpose(), one, seq);
+    let norms: Vec<f64> = (0..q).map(|p| ur.subrows(p * m, m).norm_l2()).collect();
+    let scaled = Mat::<C>::from_fn(qm, r, |a, l| {
+        let n = norms[a / m];
+        if n > 0.0 { u[(a, l)] / n } else { ZERO }
+    });
+    let qr_u = scaled.qr();
+    let (qu, ru) = (qr_u.compute_thin_Q(), qr_u.thin_R().to_owned());
+    let mut core = Mat::<C>::zeros(ru.nrows(), rv.nrows());
+    matmul(
+        core.as_mut(),
+        Accum::Replace,
+        ru.as_ref(),
+        rv.transpose(),
+        one,
+        seq,
+    );
+    let svd = core.thin_svd().ok()?;
+    let sigma: Vec<f64> = svd.S().column_vector().iter().map(|x| x.norm()).collect();
+    let mut tail = 0.0;
+    let mut keep = sigma.len();
+    while keep > 0 && tail + sigma[keep - 1].powi(2) <= tolerance * tolerance {
+        tail += sigma[keep - 1].powi(2);
+        keep -= 1;
+    }
+    let mut us = Mat::<C>::zeros(qm, keep);
+    let ws = Mat::<C>::from_fn(svd.U().nrows(), keep, |a, l| svd.U()[(a, l)] * sigma[l]);
+    matmul(us.as_mut(), Accum::Replace, qu.as_ref(), ws.as_ref(), one, seq);
+    for a in 0..qm {
+        let n = norms[a / m];
+        for l in 0..keep {
+            us[(a, l)] *= n;
+        }
+    }
+    let zc = Mat::<C>::from_fn(svd.V().nrows(), keep, |a, l| svd.V()[(a, l)].conj());
+    let mut vs = Mat::<C>::zeros(v.nrows(), keep);
+    matmul(vs.as_mut(), Accum::Replace, qv.as_ref(), zc.as_ref(), one, seq);
+    Some((us, vs))
+}
+
 fn sq(a: &[C]) -> f64 {
     a.iter().map(|x| x.norm_sqr()).sum()
 }
@@ -440,6 +503,154 @@ impl HMatrix {
             })
             .collect();
         HMatrix { tree, blocks, n, q }
+    }
+
+    /// `groups` sets of `q` matrices over one tree (e.g. the parities of a
+    /// body with symmetry planes) built together, every entry evaluated once:
+    /// a near block's entries of every group by `near(i, j, out)` (out[g q + p]
+    /// = matrix p of group g); a far block as a sum of `terms` kernels (e.g.
+    /// the direct and the image source), each by one [`aca`] of its q
+    /// matrices from `far(i, j, t, out)` (out[p]), group g's block
+    /// Σₜ sign(g, t) Uₜ Vₜᵀ = [sign(g, 0) U₀, …] [V₀, …]ᵀ over the terms of
+    /// nonzero sign, recompressed ([`recompress`]) when it sums several, stored
+    /// as one low-rank block (densely when that rank exceeds m n / (m + n)).
+    /// (`terms` = `groups` with sign(g, t) = δ_gt: each group's far blocks by
+    /// their own ACA, only the near blocks shared.)
+    #[allow(clippy::too_many_arguments)]
+    pub fn new_groups(
+        tree: ClusterTree,
+        eta: f64,
+        tolerance: f64,
+        q: usize,
+        groups: usize,
+        terms: usize,
+        sign: impl Fn(usize, usize) -> f64 + Sync,
+        near: impl Fn(usize, usize, &mut [C]) + Sync,
+        far: impl Fn(usize, usize, usize, &mut [C]) + Sync,
+    ) -> Vec<HMatrix> {
+        let n = tree.perm.len();
+        let index = tree.blocks(eta);
+        let per_block: Vec<Vec<Block>> = index
+            .par_iter()
+            .map(|b| {
+                let (rc, cc) = (&tree.clusters[b.rows], &tree.clusters[b.cols]);
+                let (ri, ci) = (&tree.perm[rc.start..rc.end], &tree.perm[cc.start..cc.end]);
+                let (m, k) = (ri.len(), ci.len());
+                let dense_all = || {
+                    let mut e = vec![ZERO; groups * q];
+                    let mut a: Vec<Mat<C>> = (0..groups).map(|_| Mat::<C>::zeros(q * m, k)).collect();
+                    for (jj, &j) in ci.iter().enumerate() {
+                        for (ii, &i) in ri.iter().enumerate() {
+                            near(i, j, &mut e);
+                            for (g, ag) in a.iter_mut().enumerate() {
+                                for p in 0..q {
+                                    ag[(p * m + ii, jj)] = e[g * q + p];
+                                }
+                            }
+                        }
+                    }
+                    a.into_iter()
+                        .map(|a| Block::Dense {
+                            rows: b.rows,
+                            cols: b.cols,
+                            a,
+                        })
+                        .collect::<Vec<_>>()
+                };
+                if !b.admissible {
+                    return dense_all();
+                }
+                let max_rank = m * k / (m + k);
+                let mut parts = Vec::with_capacity(terms);
+                for t in 0..terms {
+                    let mut e1 = vec![ZERO; q];
+                    let mut e2 = vec![ZERO; q];
+                    let row = |ii: usize, out: &mut [C]| {
+                        for (jj, &j) in ci.iter().enumerate() {
+                            far(ri[ii], j, t, &mut e1);
+                            for (p, v) in e1.iter().enumerate() {
+                                out[p * k + jj] = *v;
+                            }
+                        }
+                    };
+                    let col = |jj: usize, out: &mut [C]| {
+                        for (ii, &i) in ri.iter().enumerate() {
+                            far(i, ci[jj], t, &mut e2);
+                            for (p, v) in e2.iter().enumerate() {
+                                out[p * m + ii] = *v;
+                            }
+                        }
+                    };
+                    match aca(m, k, q, row, col, tolerance, max_rank) {
+                        Some(lr) => parts.push(lr),
+                        None => return dense_all(),
+                    }
+                }
+                (0..groups)
+                    .map(|g| {
+                        // the terms group g sums, their factors side by side
+                        let used: Vec<(usize, f64)> = (0..terms)
+                            .map(|t| (t, sign(g, t)))
+                            .filter(|&(_, s)| s != 0.0)
+                            .collect();
+                        let cols: Vec<(usize, usize, f64)> = used
+                            .iter()
+                            .flat_map(|&(t, s)| (0..parts[t].rank()).map(move |l| (t, l, s)))
+                            .collect();
+                        let u = Mat::<C>::from_fn(q * m, cols.len(), |a, c| {
+                            let (t, l, s) = cols[c];
+                            parts[t].u[l][a] * s
+                        });
+                        let v = Mat::<C>::from_fn(k, cols.len(), |a, c| parts[cols[c].0].v[cols[c].1][a]);
+                        let (u, v) = if used.len() > 1 {
+                            recompress(&u, &v, q, tolerance).unwrap_or((u, v))
+                        } else {
+                            (u, v)
+                        };
+                        let rank = u.ncols();
+                        if rank > max_rank {
+                            let mut a = Mat::<C>::zeros(q * m, k);
+                            let one = C::new(1.0, 0.0);
+                            matmul(
+                                a.as_mut(),
+                                Accum::Replace,
+                                u.as_ref(),
+                                v.transpose(),
+                                one,
+                                faer::Par::Seq,
+                            );
+                            Block::Dense {
+                                rows: b.rows,
+                                cols: b.cols,
+                                a,
+                            }
+                        } else {
+                            Block::LowRank {
+                                rows: b.rows,
+                                cols: b.cols,
+                                u,
+                                v,
+                            }
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut blocks: Vec<Vec<Block>> = (0..groups).map(|_| Vec::with_capacity(index.len())).collect();
+        for bs in per_block {
+            for (g, b) in bs.into_iter().enumerate() {
+                blocks[g].push(b);
+            }
+        }
+        blocks
+            .into_iter()
+            .map(|blocks| HMatrix {
+                tree: tree.clone(),
+                blocks,
+                n,
+                q,
+            })
+            .collect()
     }
 
     /// Number of rows (= columns) of each matrix.
@@ -624,6 +835,101 @@ impl HMatrix {
     }
 }
 
+/// The products yₚ = Aₚ x of `q` rectangular matrices (rows: the points of
+/// `rows`, columns: the points of `cols`, entries (i, j) in original indices
+/// written by `entry(i, j, out)` to out[p], p < q) with `x` (columns × nrhs,
+/// original indices), without storing the matrices: block by block of the
+/// partition [`ClusterTree::blocks_with`] (admissibility η), a far block by
+/// [`aca`] to relative accuracy `tolerance` (k (m + n) entries evaluated
+/// instead of m n) and multiplied as Uₚ (Vᵀ x), a near block evaluated densely;
+/// blocks in parallel. For an operator applied once (e.g. the field of known
+/// densities at many points), where building an [`HMatrix`] would be wasted.
+pub fn compressed_product(
+    rows: &ClusterTree,
+    cols: &ClusterTree,
+    eta: f64,
+    tolerance: f64,
+    q: usize,
+    entry: impl Fn(usize, usize, &mut [C]) + Sync,
+    x: &Mat<C>,
+) -> Vec<Mat<C>> {
+    let (nrow, nr) = (rows.perm.len(), x.ncols());
+    let one = C::new(1.0, 0.0);
+    let seq = faer::Par::Seq;
+    let parts: Vec<(usize, Mat<C>)> = rows
+        .blocks_with(cols, eta)
+        .par_iter()
+        .map(|b| {
+            let (rc, cc) = (&rows.clusters[b.rows], &cols.clusters[b.cols]);
+            let (ri, ci) = (&rows.perm[rc.start..rc.end], &cols.perm[cc.start..cc.end]);
+            let (m, k) = (ri.len(), ci.len());
+            let xs = Mat::<C>::from_fn(k, nr, |j, c| x[(ci[j], c)]);
+            let mut y = Mat::<C>::zeros(q * m, nr);
+            let mut e = vec![ZERO; q];
+            let mut dense = |y: &mut Mat<C>| {
+                let mut a = Mat::<C>::zeros(q * m, k);
+                for (jj, &j) in ci.iter().enumerate() {
+                    for (ii, &i) in ri.iter().enumerate() {
+                        entry(i, j, &mut e);
+                        for (p, v) in e.iter().enumerate() {
+                            a[(p * m + ii, jj)] = *v;
+                        }
+                    }
+                }
+                matmul(y.as_mut(), Accum::Replace, a.as_ref(), xs.as_ref(), one, seq);
+            };
+            let low_rank = if b.admissible {
+                let mut e1 = vec![ZERO; q];
+                let mut e2 = vec![ZERO; q];
+                let row = |ii: usize, out: &mut [C]| {
+                    for (jj, &j) in ci.iter().enumerate() {
+                        entry(ri[ii], j, &mut e1);
+                        for (p, v) in e1.iter().enumerate() {
+                            out[p * k + jj] = *v;
+                        }
+                    }
+                };
+                let col = |jj: usize, out: &mut [C]| {
+                    for (ii, &i) in ri.iter().enumerate() {
+                        entry(i, ci[jj], &mut e2);
+                        for (p, v) in e2.iter().enumerate() {
+                            out[p * m + ii] = *v;
+                        }
+                    }
+                };
+                aca(m, k, q, row, col, tolerance, m * k / (m + k))
+            } else {
+                None
+            };
+            match low_rank {
+                Some(lr) => {
+                    let u = Mat::<C>::from_fn(q * m, lr.rank(), |a, l| lr.u[l][a]);
+                    let v = Mat::<C>::from_fn(k, lr.rank(), |a, l| lr.v[l][a]);
+                    let mut t = Mat::<C>::zeros(lr.rank(), nr);
+                    matmul(t.as_mut(), Accum::Replace, v.transpose(), xs.as_ref(), one, seq);
+                    matmul(y.as_mut(), Accum::Replace, u.as_ref(), t.as_ref(), one, seq);
+                }
+                None => dense(&mut y),
+            }
+            crate::iterative::clear_upper_simd_state();
+            (b.rows, y)
+        })
+        .collect();
+    let mut out: Vec<Mat<C>> = (0..q).map(|_| Mat::<C>::zeros(nrow, nr)).collect();
+    for (cluster, y) in parts {
+        let rc = &rows.clusters[cluster];
+        let m = rc.len();
+        for (p, o) in out.iter_mut().enumerate() {
+            for c in 0..nr {
+                for ii in 0..m {
+                    o[(rows.perm[rc.start + ii], c)] += y[(p * m + ii, c)];
+                }
+            }
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -803,5 +1109,53 @@ mod tests {
         );
         assert!(h.apply(0, &x.subrows(1, n - 1).to_owned()).is_err());
         assert!(h.apply(2, &x).is_err());
+    }
+
+    /// The rectangular product without storage against the dense sums: the
+    /// gradient kernel from 1600 sources to 900 targets on a second, shifted
+    /// cloud (some blocks far, some near), three columns; relative 2-norm
+    /// within 10 ε as above (ACA 1e-6), and some blocks far (the low-rank path taken).
+    #[test]
+    fn compressed_product_matches_the_dense_product() {
+        let src = cloud(40);
+        let tgt: Vec<[f64; 3]> = cloud(30)
+            .into_iter()
+            .map(|p| [0.9 * p[0] + 3.0, 0.8 * p[1], p[2] - 0.3])
+            .collect();
+        let k = 0.3;
+        let kernel = |i: usize, j: usize| {
+            let d: [f64; 3] = std::array::from_fn(|c| tgt[i][c] - src[j][c]);
+            let r = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            let g = C::from_polar(1.0 / r, k * r);
+            [g, g * C::new(-1.0 / r, k) * (d[0] / r)]
+        };
+        let (rows, cols) = (
+            ClusterTree::new(&tgt, 32).unwrap(),
+            ClusterTree::new(&src, 32).unwrap(),
+        );
+        assert!(rows.blocks_with(&cols, 1.5).iter().any(|b| b.admissible));
+        let x = Mat::<C>::from_fn(src.len(), 3, |j, c| {
+            C::new((j as f64 * 0.37 + c as f64).sin(), (j as f64 * 0.11).cos())
+        });
+        let y = compressed_product(
+            &rows,
+            &cols,
+            1.5,
+            1e-6,
+            2,
+            |i, j, out| out.copy_from_slice(&kernel(i, j)),
+            &x,
+        );
+        for (q, yq) in y.iter().enumerate() {
+            let (mut err, mut norm) = (0.0, 0.0);
+            for c in 0..3 {
+                for i in 0..tgt.len() {
+                    let exact: C = (0..src.len()).map(|j| kernel(i, j)[q] * x[(j, c)]).sum();
+                    err += (exact - yq[(i, c)]).norm_sqr();
+                    norm += exact.norm_sqr();
+                }
+            }
+            assert!((err / norm).sqrt() < 1e-5, "matrix {q}: {}", (err / norm).sqrt());
+        }
     }
 }

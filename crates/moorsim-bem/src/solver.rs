@@ -178,10 +178,19 @@ pub struct SolverSettings {
     /// it is worse in short waves (docs/validation/bem.md).
     pub kochin_green_identity: bool,
     /// Compression of the far interactions by an H-matrix
-    /// ([`crate::hmatrix`], [`Compression`]) in the source formulation; None
-    /// (default): dense matrices.
+    /// ([`crate::hmatrix`], [`Compression`]) in the source formulation; None:
+    /// dense matrices. Default: [`Compression::default`] from
+    /// [`DEFAULT_COMPRESSION_MIN_UNKNOWNS`] elements per parity up (below it dense).
     pub compression: Option<Compression>,
 }
+
+/// The elements per parity from which [`SolverSettings::default`] compresses:
+/// on the §3 tanker the compressed frequency (far + near drift) took 10.7 s CPU
+/// against the dense 21.0 s at 1787 per parity and 39–47 s against 152 s at 4738
+/// (docs/performance.md, "profile of the compressed frequency"); below ≈ 1500 the
+/// far blocks are a small share and their ranks barely pay (the 602-element
+/// cylinder of tests/compression.rs stores 92 % of the entries).
+pub const DEFAULT_COMPRESSION_MIN_UNKNOWNS: usize = 1500;
 
 /// Settings of the compressed (H-matrix) assembly and products
 /// ([`crate::hmatrix`], docs/theory/bem.md §3): the far blocks of the system,
@@ -197,6 +206,15 @@ pub struct Compression {
     pub leaf_size: usize,
     /// Systems with fewer unknowns per parity are assembled densely.
     pub min_unknowns: usize,
+    /// With symmetry planes: the far blocks of the direct and of each image
+    /// kernel compressed apart and each parity formed as their signed sum
+    /// (recompressed), so that no kernel value is computed and not used; off
+    /// (default): one ACA per parity on the parity's sums (each evaluation
+    /// computes every image, one parity kept). The near blocks of every parity
+    /// come from one evaluation either way. Off by default: on the §3 tanker it
+    /// was slower (the recompression's QR and SVD per block cost more than
+    /// the evaluations saved) and 2× less accurate (docs/performance.md).
+    pub split_images: bool,
 }
 
 impl Default for Compression {
@@ -206,6 +224,7 @@ impl Default for Compression {
             eta: 2.0,
             leaf_size: 48,
             min_unknowns: 0,
+            split_images: false,
         }
     }
 }
@@ -240,7 +259,10 @@ impl Default for SolverSettings {
             kochin_gauss_points: false,
             near_field_wave_profile: false,
             kochin_green_identity: false,
-            compression: None,
+            compression: Some(Compression {
+                min_unknowns: DEFAULT_COMPRESSION_MIN_UNKNOWNS,
+                ..Compression::default()
+            }),
         }
     }
 }
@@ -767,9 +789,10 @@ struct PairContext<'a> {
 }
 
 impl PairContext<'_> {
-    /// The entries of (collocation i, source column e) summed over all images
-    /// per parity, with the jump: [parity][system, potential, ∂/∂x, ∂/∂y, ∂/∂z].
-    fn general(&self, i: usize, e: usize) -> [[C; 5]; 4] {
+    /// The entries of (collocation i, source column e) of image m alone (the
+    /// source panel R_m c_e), without parity signs or jump: [system, potential,
+    /// ∂/∂x, ∂/∂y, ∂/∂z] (the gradient zero unless wanted).
+    fn image_entries(&self, i: usize, e: usize, m: usize) -> [C; 5] {
         let PairContext {
             body,
             gauss,
@@ -779,42 +802,50 @@ impl PairContext<'_> {
             want_grad,
         } = *self;
         let potential_formulation = settings.formulation == Formulation::Potential;
-        let (nimg, np) = (body.images.len(), body.n_parities());
         let pi = &body.elements[i].flat;
         let x = pi.centroid;
-        let n = pi.normal;
+        let j = body.full_index(m, e);
+        let src = &body.elements[j].flat;
+        let is_self = m == 0 && e == i;
+        let kv = kernel(x, is_self, src, &gauss[j], fs, table, settings);
+        let mut rankine = kv.rankine;
+        if settings.panel_averaged_potential && !potential_formulation {
+            // Rankine potential averaged over the collocation panel (2×2 Gauss)
+            // instead of its centroid value, for near source panels.
+            let r = norm(sub(x, src.centroid));
+            if r < settings.near_field_ratio * src.radius.max(pi.radius) {
+                rankine = rankine_average(&gauss[i], src, &gauss[j], fs, settings);
+            }
+        }
+        let (sys, phi, g) = entries(
+            &kv,
+            rankine,
+            pi.normal,
+            src.normal,
+            potential_formulation,
+            i >= body.n_body,
+            e >= body.n_body,
+        );
+        if want_grad {
+            [sys, phi, g[0], g[1], g[2]]
+        } else {
+            [sys, phi, ZERO, ZERO, ZERO]
+        }
+    }
+
+    /// The entries of (collocation i, source column e) summed over all images
+    /// per parity, with the jump: [parity][system, potential, ∂/∂x, ∂/∂y, ∂/∂z].
+    fn general(&self, i: usize, e: usize) -> [[C; 5]; 4] {
+        let body = self.body;
+        let potential_formulation = self.settings.formulation == Formulation::Potential;
+        let (nimg, np) = (body.images.len(), body.n_parities());
         let mut acc = [[ZERO; 5]; 4];
         for m in 0..nimg {
-            let j = body.full_index(m, e);
-            let src = &body.elements[j].flat;
-            let is_self = m == 0 && e == i;
-            let kv = kernel(x, is_self, src, &gauss[j], fs, table, settings);
-            let mut rankine = kv.rankine;
-            if settings.panel_averaged_potential && !potential_formulation {
-                // Rankine potential averaged over the collocation panel (2×2 Gauss)
-                // instead of its centroid value, for near source panels.
-                let r = norm(sub(x, src.centroid));
-                if r < settings.near_field_ratio * src.radius.max(pi.radius) {
-                    rankine = rankine_average(&gauss[i], src, &gauss[j], fs, settings);
-                }
-            }
-            let (sys, phi, g) = entries(
-                &kv,
-                rankine,
-                n,
-                src.normal,
-                potential_formulation,
-                i >= body.n_body,
-                e >= body.n_body,
-            );
+            let t = self.image_entries(i, e, m);
             for (p, a) in acc.iter_mut().enumerate().take(np) {
                 let s = body.parity_sign(p, m);
-                a[0] += sys * s;
-                a[1] += phi * s;
-                if want_grad {
-                    for k in 0..3 {
-                        a[2 + k] += g[k] * s;
-                    }
+                for (x, y) in a.iter_mut().zip(t) {
+                    *x += y * s;
                 }
             }
         }
@@ -862,10 +893,8 @@ pub fn assemble_with_rhs(
     let np = body.n_parities();
     let nimg = body.images.len();
     let potential_formulation = settings.formulation == Formulation::Potential;
-    if let Some(c) = settings.compression {
-        if !potential_formulation && ne >= c.min_unknowns.max(settings.iterative_min_unknowns) {
-            return assemble_compressed(body, fs, settings, c);
-        }
+    if let Some(c) = compression_for(body, settings) {
+        return assemble_compressed(body, fs, settings, c);
     }
     let want_grad = settings.velocities && !potential_formulation;
     let table = finite_depth_table(fs, vertices(body));
@@ -1232,13 +1261,34 @@ fn assemble_compressed(
     };
     let points: Vec<[f64; 3]> = body.elements[..ne].iter().map(|e| e.flat.centroid).collect();
     let tree = crate::hmatrix::ClusterTree::new(&points, c.leaf_size)?;
-    let h = (0..np)
-        .map(|p| {
-            crate::hmatrix::HMatrix::new(tree.clone(), c.eta, c.tolerance, per_parity, |i, e, out| {
-                out.copy_from_slice(&pairs.general(i, e)[p][..per_parity]);
-            })
-        })
-        .collect();
+    // near blocks: every parity from one evaluation of the pair's images;
+    // far blocks: one ACA per parity on its sums, or (split_images) the direct
+    // and each image kernel compressed apart and the parities their signed sums
+    let split = c.split_images && np > 1;
+    let terms = if split { body.images.len() } else { np };
+    let h = crate::hmatrix::HMatrix::new_groups(
+        tree,
+        c.eta,
+        c.tolerance,
+        per_parity,
+        np,
+        terms,
+        |p, t| match (split, p == t) {
+            (true, _) => body.parity_sign(p, t),
+            (false, true) => 1.0,
+            (false, false) => 0.0,
+        },
+        |i, e, out| {
+            let g = pairs.general(i, e);
+            for p in 0..np {
+                out[p * per_parity..(p + 1) * per_parity].copy_from_slice(&g[p][..per_parity]);
+            }
+        },
+        |i, e, t, out| match split {
+            true => out.copy_from_slice(&pairs.image_entries(i, e, t)[..per_parity]),
+            false => out.copy_from_slice(&pairs.general(i, e)[t][..per_parity]),
+        },
+    );
     let empty = || (0..np).map(|_| Mat::<C>::zeros(0, 0)).collect::<Vec<_>>();
     Ok(Influence {
         system: empty(),
@@ -1415,6 +1465,66 @@ pub fn field_at_points(
         .collect();
     (0..sigma.len())
         .map(|p| per_point.iter().map(|v| v[p]).collect())
+        .collect()
+}
+
+/// The compression settings the assembly of `body` uses ([`SolverSettings::compression`]:
+/// source formulation, at least `min_unknowns` and the GMRES threshold of
+/// elements per parity), None for the dense path.
+pub(crate) fn compression_for(body: &BemBody, settings: &SolverSettings) -> Option<Compression> {
+    let ne = body.n_elements();
+    settings.compression.filter(|c| {
+        settings.formulation == Formulation::Source
+            && ne >= c.min_unknowns.max(settings.iterative_min_unknowns)
+    })
+}
+
+/// The disturbance velocity at field points `points_m` of the source solutions
+/// `sigma` (per problem, per full element): the gradient of [`field_at_points`],
+/// `[problem][point]`. With compression ([`compression_for`]) the operator
+/// (points × full elements, the same entries) is applied block by block, the
+/// far blocks by ACA ([`crate::hmatrix::compressed_product`]; a cluster tree on
+/// the points and one on the element centroids), without being stored.
+pub(crate) fn velocity_at_points(
+    body: &BemBody,
+    fs: FreeSurface,
+    settings: &SolverSettings,
+    points_m: &[[f64; 3]],
+    sigma: &[Vec<C>],
+) -> Vec<Vec<[C; 3]>> {
+    let dense = || {
+        field_at_points(body, fs, settings, points_m, sigma)
+            .into_iter()
+            .map(|f| f.into_iter().map(|(_, v)| v).collect())
+            .collect()
+    };
+    let Some(c) = compression_for(body, settings) else {
+        return dense();
+    };
+    let centroids: Vec<[f64; 3]> = body.elements.iter().map(|e| e.flat.centroid).collect();
+    // the trees fail only for settings the compressed assembly already refused
+    // (leaf size 0) or for points that are not finite: then the dense sum
+    let (Ok(rows), Ok(cols)) = (
+        crate::hmatrix::ClusterTree::new(points_m, c.leaf_size),
+        crate::hmatrix::ClusterTree::new(&centroids, c.leaf_size),
+    ) else {
+        return dense();
+    };
+    let gauss: Vec<[([f64; 3], f64); 4]> = body.elements.iter().map(|e| gauss_points_2x2(&e.flat)).collect();
+    let table = finite_depth_table(fs, vertices(body).chain(points_m));
+    let table = table.as_ref();
+    let x = Mat::<C>::from_fn(body.elements.len(), sigma.len(), |j, k| sigma[k][j]);
+    let entry = |i: usize, j: usize, out: &mut [C]| {
+        let el = &body.elements[j].flat;
+        out.copy_from_slice(&kernel(points_m[i], false, el, &gauss[j], fs, table, settings).grad_field);
+    };
+    let v = crate::hmatrix::compressed_product(&rows, &cols, c.eta, c.tolerance, 3, entry, &x);
+    (0..sigma.len())
+        .map(|k| {
+            (0..points_m.len())
+                .map(|i| [v[0][(i, k)], v[1][(i, k)], v[2][(i, k)]])
+                .collect()
+        })
         .collect()
 }
 

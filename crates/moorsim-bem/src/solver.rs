@@ -1726,14 +1726,13 @@ pub fn solve_logged(
             });
             match (it, compressed) {
                 (Some(r), _) => r.x,
-                (None, Some(_)) => {
-                    return Err(Error::invalid(
-                        "compression",
-                        format!(
-                            "GMRES did not converge on the compressed system (parity {p}); \
-                             solve without compression (the dense LU is the fallback there)"
-                        ),
-                    ));
+                (None, Some(c)) => {
+                    // GMRES did not converge: the dense LU of the same
+                    // (decompressed) matrix, as the dense path falls back
+                    // (its N² storage is what the cost check allowed for).
+                    let all: Vec<usize> = (0..ne).collect();
+                    let dense = c.h[p].submatrix(0, &all)?;
+                    crate::iterative::faer_sequential(|| dense.partial_piv_lu().solve(&b))
                 }
                 (None, None) => {
                     crate::iterative::faer_sequential(|| inf.system[p].partial_piv_lu().solve(&b))

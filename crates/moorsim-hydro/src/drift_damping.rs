@@ -209,24 +209,11 @@ impl CurrentCorrectedQtf {
             .collect();
         w0.sort_by(f64::total_cmp);
         w0.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * b.abs());
-        let mut w_star = Vec::with_capacity(w0.len());
+        let w_star = earth_fixed_frequencies(&w0, current_m_s, water)?;
         let mut p_star = Vec::with_capacity(w0.len());
         let mut d_star = Vec::with_capacity(w0.len());
         for &w in &w0 {
-            let k = wave_number(w, water.depth, water.g_m_s2);
-            let ws = w + k * current_m_s;
-            if let Some(&last) = w_star.last() {
-                if !(ws > last) {
-                    return Err(Error::invalid(
-                        "current_m_s",
-                        format!(
-                            "V_c = {current_m_s} m/s folds the frequency axis near ω₀ = {w} rad/s (waves blocked by the current)"
-                        ),
-                    ));
-                }
-            }
             let d = damping_still_water.damping_qtf_n_s_m3(w);
-            w_star.push(ws);
             p_star.push(drift_still_water.eval(w) - d * current_m_s);
             d_star.push(d);
         }
@@ -250,6 +237,68 @@ impl CurrentCorrectedQtf {
             current_m_s,
         })
     }
+}
+
+/// The earth-fixed frequencies ω* = ω₀ + k(ω₀)V of the fluid-relative
+/// frequencies `omega0_rad_s` (increasing) in a current V along the wave
+/// direction (`current_along_waves_m_s` > 0: flowing the way the waves
+/// travel), k from the dispersion relation at `water`'s depth (Wichers
+/// (1988) eq. 2.5.1.5: the Doppler shift of a wave seen from the ground).
+/// Errors when ω* does not increase (waves blocked by the current).
+pub fn earth_fixed_frequencies(
+    omega0_rad_s: &[f64],
+    current_along_waves_m_s: f64,
+    water: &Water,
+) -> Result<Vec<f64>> {
+    if !current_along_waves_m_s.is_finite() {
+        return Err(Error::invalid("current along the waves (m/s)", "must be finite"));
+    }
+    let mut w_star: Vec<f64> = Vec::with_capacity(omega0_rad_s.len());
+    for &w in omega0_rad_s {
+        let k = if w > 0.0 {
+            wave_number(w, water.depth, water.g_m_s2)
+        } else {
+            0.0
+        };
+        let ws = w + k * current_along_waves_m_s;
+        if let Some(&last) = w_star.last() {
+            if !(ws > last) {
+                return Err(Error::invalid(
+                    "current along the waves (m/s)",
+                    format!(
+                        "V = {current_along_waves_m_s} m/s folds the frequency axis near ω₀ = {w} rad/s (waves blocked by the current)"
+                    ),
+                ));
+            }
+        }
+        w_star.push(ws);
+    }
+    Ok(w_star)
+}
+
+/// The frequency part of the gradient method (Wichers (1988) eq. 2.5.1.5,
+/// 2.7.6.1): `qtf` (a still-water table against the fluid-relative
+/// frequency ω₀, all modes and headings) re-tabulated against the
+/// earth-fixed frequency ω* = ω₀ + k(ω₀)V of a current V along the wave
+/// direction, P̃(ω*) = P(ω₀). The velocity part −D·U (the vessel's surge
+/// velocity through the water) is the caller's: [`CurrentCorrectedQtf`]
+/// for the surge analyses (current co-linear with head waves, U = V), the
+/// SPM model's drift loads for a vessel at any heading
+/// (`moorsim_sim::drift_loads`). V = 0 returns the table unchanged.
+pub fn current_shifted_qtf(qtf: &DiagonalQtf, current_along_waves_m_s: f64, water: &Water) -> Result<DiagonalQtf> {
+    let w_star = earth_fixed_frequencies(qtf.omega_rad_s(), current_along_waves_m_s, water)?;
+    let probe = qtf.curve(DriftMode::Surge, Heading::from_degrees(0.0));
+    let rows = |m: DriftMode| qtf.tabulated(m).to_vec();
+    DiagonalQtf::new(
+        w_star,
+        qtf.headings_deg().to_vec(),
+        rows(DriftMode::Surge),
+        rows(DriftMode::Sway),
+        rows(DriftMode::Yaw),
+        probe.interpolation(),
+        probe.below_table(),
+        &format!("{} at the earth-fixed frequency (current {current_along_waves_m_s} m/s along the waves)", qtf.name()),
+    )
 }
 
 /// The direction of the slow velocity in Aranha's formula.

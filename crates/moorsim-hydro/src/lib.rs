@@ -50,6 +50,7 @@ pub use capytaine::{CapytaineOptions, read_capytaine_netcdf, read_capytaine_netc
 pub use conventions::move_reference_point;
 pub use drift_damping::{
     AranhaVelocity, CurrentCorrectedQtf, DriftDampingTable, aranha_drift_damping, aranha_drift_damping_table,
+    current_shifted_qtf, earth_fixed_frequencies,
 };
 pub use drift_force::{
     DriftForceRecord, NewmanDriftForce, QtfMatrix, drift_force_direct, drift_force_record_fft,
@@ -65,5 +66,6 @@ pub use qtf::{
 pub use simulation_inputs::{
     AddedMassSource, DEFAULT_DRIFT_METHODS, DriftQtfInputs, DriftQtfOptions, LowFrequencyAddedMass,
     RaoSource, RigidBody, SpectrumCoverage, WaveFrequencyResponse, check_water_depth, drift_qtf,
-    low_frequency_added_mass, rigid_body, spectrum_coverage, stored_drift_damping, wave_frequency_response,
+    low_frequency_added_mass, rigid_body, spectrum_coverage, stored_drift_damping, surge_drift_damping_qtf,
+    wave_frequency_response,
 };

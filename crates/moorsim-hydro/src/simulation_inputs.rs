@@ -234,22 +234,71 @@ pub fn drift_qtf(
             ),
         )
     })?;
+    let qtf = diagonal_of_rows(
+        db,
+        &table.values,
+        reference_point_m,
+        options,
+        &what,
+        &format!("{what} drift `{method}`"),
+    )?;
+    Ok(DriftQtfInputs {
+        qtf,
+        method,
+        mirrored_by_symmetry: db.symmetry.port_starboard(),
+        g_m_s2: db.g_m_s2,
+    })
+}
+
+/// The wave drift damping stored in `db` for a slow **surge** velocity
+/// (`wave_drift_damping` with `velocity_dof` 0: D_k(ω, ψ_r) = −∂F̄_k/∂U /
+/// ζ_a², Wichers (1988) §2.6, B₁ = −∂X₁/∂U) as a [`DiagonalQtf`] of surge,
+/// sway and yaw about `reference_point_m`, completed and interpolated in
+/// the relative heading exactly as the drift QTF of [`drift_qtf`] (same
+/// options, symmetry and heading coverage: a surge velocity keeps the
+/// port/starboard mirror rules of the forces). `Ok(None)` when the
+/// database stores none.
+pub fn surge_drift_damping_qtf(
+    db: &HydroDb,
+    reference_point_m: [f64; 3],
+    options: &DriftQtfOptions,
+) -> Result<Option<(DiagonalQtf, String)>> {
+    let Some(table) = db.wave_drift_damping.iter().find(|t| t.velocity_dof == 0) else {
+        return Ok(None);
+    };
+    let what = format!("hydrodb `{}`", db.name);
+    let name = format!("{what} wave drift damping `{}`", table.method);
+    let qtf = diagonal_of_rows(db, &table.values, reference_point_m, options, &what, &name)?;
+    Ok(Some((qtf, table.method.clone())))
+}
+
+/// `values[heading][omega]` (6 DOF) of `db` as a diagonal table of surge,
+/// sway and yaw about `reference_point_m` (yaw moved by M₆ − (r_x F₂ − r_y
+/// F₁)), headings checked and folded by the database's symmetry; `what`
+/// names the database in errors, `name` the table.
+fn diagonal_of_rows(
+    db: &HydroDb,
+    values: &[Vec<[f64; DOF]>],
+    reference_point_m: [f64; 3],
+    options: &DriftQtfOptions,
+    what: &str,
+    name: &str,
+) -> Result<DiagonalQtf> {
     let r: [f64; 3] = std::array::from_fn(|i| reference_point_m[i] - db.reference_point_m[i]);
     let heads: Vec<f64> = db.headings_deg.iter().map(|h| h.rem_euclid(360.0)).collect();
     let symmetric = db.symmetry.port_starboard();
-    check_heading_coverage(&what, &heads, symmetric, options)?;
+    check_heading_coverage(what, &heads, symmetric, options)?;
     // Per heading: [surge, sway, yaw] rows over ω, moved to the point.
-    let rows: Vec<[Vec<f64>; 3]> = table
-        .values
+    let rows: Vec<[Vec<f64>; 3]> = values
         .iter()
         .map(|row| {
             let moved: Vec<[f64; DOF]> = row.iter().map(|v| move_force_real(v, r)).collect();
             [0, 1, 5].map(|k| moved.iter().map(|v| v[k]).collect())
         })
         .collect();
-    let keep = fold_headings(&what, &heads, &rows, symmetric)?;
+    let keep = fold_headings(what, &heads, &rows, symmetric)?;
     let pick = |m: usize| keep.iter().map(|&i| rows[i][m].clone()).collect::<Vec<_>>();
-    let qtf = DiagonalQtf::new(
+    DiagonalQtf::new(
         db.omega_rad_s.clone(),
         keep.iter().map(|&i| heads[i]).collect(),
         pick(0),
@@ -257,14 +306,8 @@ pub fn drift_qtf(
         pick(2),
         options.interpolation,
         options.below,
-        &format!("{what} drift `{method}`"),
-    )?;
-    Ok(DriftQtfInputs {
-        qtf,
-        method,
-        mirrored_by_symmetry: symmetric,
-        g_m_s2: db.g_m_s2,
-    })
+        name,
+    )
 }
 
 fn list_or_none(v: &[&str]) -> String {

@@ -16,6 +16,20 @@
 //!   - **large amplitude**: records on a fan of relative headings,
 //!     linearly interpolated at the instantaneous ψ_r(t) (the thesis'
 //!     procedure, §6.3 step 6).
+//! * Wave drift damping and current (the gradient method, Wichers (1988)
+//!   eq. 2.4.2.9, 2.5.1.5, 2.7.6.1–3, 4.2.1.5, 4.3.1.2), optional
+//!   ([`SurgeDriftDamping`]): the drift of a vessel moving through the
+//!   water at a slow surge velocity U_r (relative to the water, along body
+//!   x) is X₁ = P̃₁ − B̄₁(ψ_r)·U_r with B̄₁ = Σ ζ_i² D(ω_i; ψ_r) (regular
+//!   waves ζ_a² D(ω; ψ_r)), D = −∂P₁/∂U the stored surge-velocity
+//!   derivative, and P̃, D̃ the still-water tables at the earth-fixed
+//!   frequency ω* = ω₀ + k(ω₀)V_∥ of the current's component V_∥ along the
+//!   waves. U_r = u − V_c·e_x(ψ): the mean part, −B̄₁·(−V_c·e_x) for the
+//!   vessel at rest, is in the mean drift (P* = P − D V_c in head seas and
+//!   a head current, the thesis' case); the model multiplies the surge
+//!   velocity u by B̄₁ ([`DriftLoads::surge_damping_n_s_m`]). Only surge:
+//!   the thesis keeps B₁ alone (ch. 5, B₂ = B₆ = 0), and a current across
+//!   the ship enters through its surge component only.
 
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)] // `!(a > b)` also rejects NaN; index loops mirror the matrix algebra.
 
@@ -48,6 +62,8 @@ pub struct RegularDrift {
     pub direction_rad: f64,
     /// ζ_a² P_kk(ω; ψ_r) as periodic splines in ψ_r.
     splines: [PeriodicSpline; 3],
+    /// The wave drift damping and its current, if any.
+    damping: Option<SurgeDriftDamping>,
 }
 
 impl RegularDrift {
@@ -69,13 +85,83 @@ impl RegularDrift {
         Ok(RegularDrift {
             direction_rad,
             splines,
+            damping: None,
         })
+    }
+
+    /// With the wave drift damping `damping` (its mean current part is then in [`Self::mean`]).
+    pub fn with_damping(mut self, damping: SurgeDriftDamping) -> RegularDrift {
+        self.damping = Some(damping);
+        self
     }
 
     /// Mean drift [X1, X2, X6] at heading ψ.
     pub fn mean(&self, heading_rad: f64) -> [f64; 3] {
         let r = self.direction_rad - heading_rad;
-        std::array::from_fn(|k| self.splines[k].eval(r))
+        let mut x = std::array::from_fn(|k| self.splines[k].eval(r));
+        SurgeDriftDamping::add_to(&self.damping, heading_rad, &mut x);
+        x
+    }
+}
+
+/// The surge wave drift damping B̄₁(ψ_r) (N·s/m, positive = damping) of
+/// the waves as a periodic spline in the relative heading, and the
+/// current it meets (module documentation: the gradient method).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurgeDriftDamping {
+    /// Direction the waves travel towards, rad (earth).
+    direction_rad: f64,
+    /// B̄₁(ψ_r), N·s/m.
+    spline: PeriodicSpline,
+    /// The current's velocity in earth axes (flowing towards), m/s.
+    current_velocity_m_s: [f64; 2],
+}
+
+impl SurgeDriftDamping {
+    /// B̄₁(ψ_r) = Σ ζ_i² D(ω_i; ψ_r) of `components` (eq. 4.2.1.5, series
+    /// form; a regular wave is one component) with `damping` the surge
+    /// damping D (N·s/m³) against the frequency of the components (the
+    /// earth-fixed one when there is a current: [`moorsim_hydro::current_shifted_qtf`]).
+    pub fn new(
+        damping: &DiagonalQtf,
+        components: &WaveComponents,
+        direction_rad: f64,
+        current_velocity_m_s: [f64; 2],
+    ) -> Result<SurgeDriftDamping> {
+        let values = |h: f64| {
+            let curve = damping.curve(DriftMode::Surge, Heading::from_radians(h));
+            let b: f64 = components
+                .components
+                .iter()
+                .map(|c| c.amplitude_m * c.amplitude_m * curve.eval(c.omega_rad_s))
+                .sum();
+            [b, 0.0, 0.0]
+        };
+        let [spline, _, _] = heading_splines("surge wave drift damping", values)?;
+        Ok(SurgeDriftDamping {
+            direction_rad,
+            spline,
+            current_velocity_m_s,
+        })
+    }
+
+    /// B̄₁ at heading ψ, N·s/m.
+    pub fn damping_n_s_m(&self, heading_rad: f64) -> f64 {
+        self.spline.eval(self.direction_rad - heading_rad)
+    }
+
+    /// The mean surge drift of the current at heading ψ for the vessel at
+    /// rest, −B̄₁·U_r with U_r = −V_c·e_x(ψ) its surge velocity through the
+    /// water, N.
+    pub fn current_drift_n(&self, heading_rad: f64) -> f64 {
+        let [cx, cy] = self.current_velocity_m_s;
+        self.damping_n_s_m(heading_rad) * (cx * heading_rad.cos() + cy * heading_rad.sin())
+    }
+
+    fn add_to(this: &Option<SurgeDriftDamping>, heading_rad: f64, x: &mut [f64; 3]) {
+        if let Some(d) = this {
+            x[0] += d.current_drift_n(heading_rad);
+        }
     }
 }
 
@@ -140,6 +226,8 @@ pub struct MeanDrift {
     /// Direction the waves travel towards, rad (earth).
     pub direction_rad: f64,
     splines: [PeriodicSpline; 3],
+    /// The wave drift damping and its current, if any.
+    damping: Option<SurgeDriftDamping>,
 }
 
 impl MeanDrift {
@@ -149,13 +237,27 @@ impl MeanDrift {
         Ok(MeanDrift {
             direction_rad,
             splines,
+            damping: None,
         })
+    }
+
+    /// With the wave drift damping `damping` (its mean current part is then in [`Self::mean`]).
+    pub fn with_damping(mut self, damping: SurgeDriftDamping) -> MeanDrift {
+        self.damping = Some(damping);
+        self
+    }
+
+    /// The wave drift damping, if any.
+    pub fn damping(&self) -> Option<&SurgeDriftDamping> {
+        self.damping.as_ref()
     }
 
     /// Mean drift [X1, X2, X6] at heading ψ.
     pub fn mean(&self, heading_rad: f64) -> [f64; 3] {
         let r = self.direction_rad - heading_rad;
-        std::array::from_fn(|k| self.splines[k].eval(r))
+        let mut x = std::array::from_fn(|k| self.splines[k].eval(r));
+        SurgeDriftDamping::add_to(&self.damping, heading_rad, &mut x);
+        x
     }
 }
 
@@ -280,6 +382,13 @@ impl IrregularDrift {
         (-n..=n).map(|i| centre_rad + i as f64 * step_rad).collect()
     }
 
+    /// With the wave drift damping `damping` (its mean current part is
+    /// then in [`Self::mean`] and [`Self::loads`]).
+    pub fn with_damping(mut self, damping: SurgeDriftDamping) -> IrregularDrift {
+        self.mean.damping = Some(damping);
+        self
+    }
+
     /// Mean drift [X1, X2, X6] at heading ψ (from the components).
     pub fn mean(&self, heading_rad: f64) -> [f64; 3] {
         self.mean.mean(heading_rad)
@@ -290,8 +399,15 @@ impl IrregularDrift {
         &self.mean
     }
 
-    /// The slowly varying drift [X1, X2, X6] at time t and heading ψ.
+    /// The slowly varying drift [X1, X2, X6] at time t and heading ψ
+    /// (with the mean current part of the wave drift damping, if any).
     pub fn loads(&self, t_s: f64, heading_rad: f64) -> [f64; 3] {
+        let mut x = self.records_at(t_s, heading_rad);
+        SurgeDriftDamping::add_to(&self.mean.damping, heading_rad, &mut x);
+        x
+    }
+
+    fn records_at(&self, t_s: f64, heading_rad: f64) -> [f64; 3] {
         let n = self.headings_rad.len();
         let eval = |i: usize| -> [f64; 3] {
             let r = &self.records[i];
@@ -342,6 +458,19 @@ impl DriftLoads {
             DriftLoads::Irregular(i) => i.mean(heading_rad),
             DriftLoads::MeanOf(m) => m.mean(heading_rad),
         }
+    }
+
+    /// The surge wave drift damping B̄₁ at heading ψ, N·s/m (0 without):
+    /// the model's −B̄₁·u on the surge velocity u (the current's part of the
+    /// relative velocity is in the mean drift).
+    pub fn surge_damping_n_s_m(&self, heading_rad: f64) -> f64 {
+        let d = match self {
+            DriftLoads::None => None,
+            DriftLoads::Regular(r) => r.damping.as_ref(),
+            DriftLoads::Irregular(i) => i.mean.damping.as_ref(),
+            DriftLoads::MeanOf(m) => m.damping.as_ref(),
+        };
+        d.map_or(0.0, |d| d.damping_n_s_m(heading_rad))
     }
 
     /// Loads at time t (regular: the mean drift at the instantaneous heading).

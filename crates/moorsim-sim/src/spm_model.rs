@@ -239,6 +239,13 @@ impl SpmModel {
         x
     }
 
+    /// The wave drift damping on the surge velocity at heading ψ, N·s/m:
+    /// the user's constant plus the drift loads' B̄₁(ψ_r)
+    /// ([`DriftLoads::surge_damping_n_s_m`]).
+    pub fn surge_drift_damping_at(&self, heading_rad: f64) -> f64 {
+        self.surge_drift_damping_n_s_m + self.drift.surge_damping_n_s_m(heading_rad)
+    }
+
     /// All loads at time t and state y.
     pub fn loads(&self, t_s: f64, y: &[f64; 6]) -> LoadBreakdown {
         let [u, v, r] = body_velocities(y);
@@ -249,7 +256,7 @@ impl SpmModel {
         };
         let wind = self.wind.as_ref().map_or([0.0; 3], |w| w.loads(t_s, psi, u, v));
         let mut drift = self.drift.loads(t_s, psi);
-        drift[0] -= self.surge_drift_damping_n_s_m * u;
+        drift[0] -= self.surge_drift_damping_at(psi) * u;
         let mut viscous = [0.0; 3];
         if !self.in_current() {
             let sw = &self.still_water;
@@ -291,7 +298,7 @@ impl SpmModel {
         let [u, v, r] = vel;
         let psi = y[2];
         let mut x = self.drift.loads(t_s, psi);
-        x[0] -= self.surge_drift_damping_n_s_m * u;
+        x[0] -= self.surge_drift_damping_at(psi) * u;
         let add = |x: &mut [f64; 3], f: [f64; 3]| {
             for k in 0..3 {
                 x[k] += f[k];

@@ -135,7 +135,7 @@ pub fn analytical(model: &SpmModel, eq: &Equilibrium) -> Result<Linearisation> {
     for k in 0..3 {
         c[k][2] -= (p[k] - q[k]) / (2.0 * h);
     }
-    b[0][0] += model.surge_drift_damping_n_s_m;
+    b[0][0] += model.surge_drift_damping_at(psi);
     let [x, y] = eq.position_m;
     let k = model.mooring_stiffness(x, y, psi)?;
     for i in 0..3 {

@@ -14,12 +14,16 @@ use anyhow::{Result, bail};
 use serde_json::{Value, json};
 
 use moorsim_core::interp::{Extrapolation, Interpolation};
-use moorsim_hydro::{DiagonalQtf, DriftQtfOptions, HydroDb, QtfComposition, QtfCsvOptions};
+use moorsim_hydro::{
+    DiagonalQtf, DriftQtfOptions, HydroDb, QtfComposition, QtfCsvOptions, current_shifted_qtf,
+    surge_drift_damping_qtf,
+};
 use moorsim_sim::cross_flow_drag::CrossFlowDrag;
 use moorsim_sim::current_load::{AngularCoefficients, CurrentCoefficients, CurrentModel};
 use moorsim_sim::drift_loads::{
-    DriftAmplitudeModel, DriftFan, DriftLoads, IrregularDrift, MeanDrift, RegularDrift,
+    DriftAmplitudeModel, DriftFan, DriftLoads, IrregularDrift, MeanDrift, RegularDrift, SurgeDriftDamping,
 };
+use moorsim_waves::{WaveComponent, WaveComponents};
 use moorsim_sim::dynamic_current_strips::StripCurrentModel;
 use moorsim_sim::equilibrium::{Equilibrium, find_equilibria};
 use moorsim_sim::hawser::HawserCurve;
@@ -37,7 +41,7 @@ use moorsim_sim::wind_load::{GustDensity, GustRecord, GustSpectrum, WindCoeffici
 use moorsim_waves::synthesis::{SynthesisOptions, SynthesisedSea};
 
 use super::build::{self, at, non_negative, positive};
-use crate::case::schema::CompositionSpec;
+use crate::case::schema::{CompositionSpec, DriftDampingModel};
 use crate::case::schema_spm::{
     CoefficientsSpec, CurrentModelSpec, DriftModelSpec, GustKind, GustSpec, RegularWaveSpec,
     SpmIntegratorSpec, StabilityMapSpec,
@@ -654,33 +658,125 @@ fn cross_flow(
     })
 }
 
-/// The drift loads of `waves` and the surge drift damping.
+/// The gradient method's inputs (Wichers (1988) eq. 2.5.1.5, 2.7.6.1–3,
+/// 4.3.1.2; `moorsim_sim::drift_loads`): the drift QTF and the stored
+/// surge drift damping D(ω, ψ_r) at the earth-fixed frequency of the
+/// current's component along the waves, and the current's velocity.
+pub(crate) struct GradientMethod {
+    qtf: DiagonalQtf,
+    damping: DiagonalQtf,
+    current_velocity_m_s: [f64; 2],
+}
+
+impl GradientMethod {
+    /// B̄₁(ψ_r) of `components` travelling towards `direction_rad`.
+    fn damping(&self, components: &WaveComponents, direction_rad: f64) -> moorsim_core::Result<SurgeDriftDamping> {
+        SurgeDriftDamping::new(&self.damping, components, direction_rad, self.current_velocity_m_s)
+    }
+}
+
+/// The wave drift damping of the SPM analyses, `[drift] damping_model`:
+/// `hydrodb` (the database's `wave_drift_damping` for a surge velocity,
+/// the default when the database stores one; then the user's constant
+/// `constant_key` is refused) or `none` (the user's constant, default 0,
+/// on the surge velocity alone, and the still-water drift with a current:
+/// today's behaviour). `None`: no computed damping.
+fn gradient_method(
+    case: &Case,
+    lc: &LoadCase,
+    db: Option<&HydroDb>,
+    drift: &DriftTable,
+    direction_deg: f64,
+    constant_key: Option<&str>,
+) -> Result<Option<GradientMethod>> {
+    let key = "drift.damping_model";
+    let model = lc.spec.drift.as_ref().and_then(|d| d.damping_model);
+    let stored = match (db, &drift.hydro) {
+        (Some(db), Some(h)) => {
+            let options = DriftQtfOptions {
+                interpolation: Interpolation::MonotoneCubic,
+                ..DriftQtfOptions::default()
+            };
+            at(
+                case,
+                lc,
+                "vessel",
+                surge_drift_damping_qtf(db, h.report.centre_of_gravity_m, &options),
+            )?
+        }
+        _ => None,
+    };
+    let damping = match (model, stored) {
+        (Some(DriftDampingModel::None), _) | (None, None) => return Ok(None),
+        (Some(DriftDampingModel::Hydrodb) | None, Some(_)) if constant_key.is_some() => bail!(case.key_error(
+            lc,
+            constant_key.unwrap_or(key),
+            "the vessel's database stores the surge wave drift damping, which `[drift] damping_model` (default `hydrodb`) applies: to impose this constant instead, set `damping_model = \"none\"`"
+        )),
+        (Some(DriftDampingModel::Hydrodb) | None, Some((d, _))) => d,
+        (Some(DriftDampingModel::Hydrodb), None) => bail!(case.key_error(
+            lc,
+            key,
+            "`hydrodb` reads the surge wave drift damping stored in the vessel's database (`wave_drift_damping` with `velocity_dof` 0), and there is none: compute one ([analysis.bem] drift_damping_speed_m_s), or choose `none`"
+        )),
+        (Some(DriftDampingModel::Table | DriftDampingModel::Aranha), _) => bail!(case.key_error(
+            lc,
+            key,
+            "the single point mooring analyses take `hydrodb` (the database's damping at every relative heading) or `none`; a constant goes in `surge_drift_damping_n_s_m`"
+        )),
+    };
+    let water = build::water(case, lc)?;
+    let current = match &lc.spec.environment.current {
+        Some(c) => {
+            let v = build::current_speed_m_s(case, lc, c.speed_m_s)?;
+            let d = c.direction_deg.to_radians();
+            [v * d.cos(), v * d.sin()]
+        }
+        None => [0.0, 0.0],
+    };
+    let w = direction_deg.to_radians();
+    let along = current[0] * w.cos() + current[1] * w.sin();
+    let ck = "environment.current";
+    Ok(Some(GradientMethod {
+        qtf: at(case, lc, ck, current_shifted_qtf(&drift.qtf, along, &water))?,
+        damping: at(case, lc, ck, current_shifted_qtf(&damping, along, &water))?,
+        current_velocity_m_s: current,
+    }))
+}
+
+/// The drift loads of `waves` and the user's constant surge drift damping.
 fn drift_loads(case: &Case, lc: &LoadCase, waves: &Waves, db: Option<&HydroDb>) -> Result<(DriftLoads, f64)> {
     Ok(match waves {
         Waves::None => (DriftLoads::None, 0.0),
         Waves::Regular(r, key) => {
-            let qtf = drift_table(case, lc, db)?.qtf;
+            let drift = drift_table(case, lc, db)?;
             let h = positive(case, lc, &format!("{key}.height_m"), r.height_m)?;
             let t = positive(case, lc, &format!("{key}.period_s"), r.period_s)?;
-            let d = at(
+            let dir = r.direction_deg.unwrap_or(180.0);
+            let ckey = format!("{key}.surge_drift_damping_n_s_m");
+            let given = r.surge_drift_damping_n_s_m.map(|_| ckey.as_str());
+            let gradient = gradient_method(case, lc, db, &drift, dir, given)?;
+            let omega = 2.0 * std::f64::consts::PI / t;
+            let qtf = gradient.as_ref().map_or(&drift.qtf, |g| &g.qtf);
+            let mut d = at(
                 case,
                 lc,
                 key,
-                RegularDrift::new(
-                    &qtf,
-                    h / 2.0,
-                    2.0 * std::f64::consts::PI / t,
-                    r.direction_deg.unwrap_or(180.0).to_radians(),
-                ),
+                RegularDrift::new(qtf, h / 2.0, omega, dir.to_radians()),
             )?;
+            if let Some(g) = &gradient {
+                let one = WaveComponents {
+                    components: vec![WaveComponent {
+                        amplitude_m: h / 2.0,
+                        omega_rad_s: omega,
+                        phase_rad: 0.0,
+                    }],
+                };
+                d = d.with_damping(at(case, lc, key, g.damping(&one, dir.to_radians()))?);
+            }
             (
                 DriftLoads::Regular(Box::new(d)),
-                non_negative(
-                    case,
-                    lc,
-                    &format!("{key}.surge_drift_damping_n_s_m"),
-                    r.surge_drift_damping_n_s_m.unwrap_or(0.0),
-                )?,
+                non_negative(case, lc, &ckey, r.surge_drift_damping_n_s_m.unwrap_or(0.0))?,
             )
         }
         Waves::IrregularMean => (DriftLoads::MeanOf(Box::new(mean_drift(case, lc, db)?)), 0.0),
@@ -786,20 +882,22 @@ fn sea(case: &Case, lc: &LoadCase) -> Result<(SynthesisedSea, f64)> {
     Ok((s, duration))
 }
 
-/// The mean drift of `[environment.waves]` (equilibrium, stability).
+/// The mean drift of `[environment.waves]` (equilibrium, stability), with
+/// the database's wave drift damping and the current by the gradient
+/// method when `[drift] damping_model` chooses it ([`gradient_method`]).
 fn mean_drift(case: &Case, lc: &LoadCase, db: Option<&HydroDb>) -> Result<MeanDrift> {
     let drift = drift_table(case, lc, db)?;
     check_coverage(case, lc, &drift)?;
     let (sea, _) = sea(case, lc)?;
-    let dir = build::waves_spec(case, lc, "the drift loads")?
-        .direction_deg
-        .to_radians();
-    at(
-        case,
-        lc,
-        "drift",
-        MeanDrift::new(&drift.qtf, sea.components(), dir),
-    )
+    let dir_deg = build::waves_spec(case, lc, "the drift loads")?.direction_deg;
+    let dir = dir_deg.to_radians();
+    let gradient = gradient_method(case, lc, db, &drift, dir_deg, None)?;
+    let qtf = gradient.as_ref().map_or(&drift.qtf, |g| &g.qtf);
+    let mean = at(case, lc, "drift", MeanDrift::new(qtf, sea.components(), dir))?;
+    Ok(match &gradient {
+        Some(g) => mean.with_damping(at(case, lc, "drift", g.damping(sea.components(), dir))?),
+        None => mean,
+    })
 }
 
 fn waves_for<'a>(lc: &'a LoadCase, regular: Option<&'a RegularWaveSpec>, key: &'a str) -> Waves<'a> {
@@ -820,9 +918,10 @@ fn classification(st: &StabilityResult) -> &'static str {
 
 /// One equilibrium; the hawser keys describe the first line (null with
 /// springs only), `hawser_tension_n` is the sum over the lines.
-fn equilibrium_json(eq: &Equilibrium, st: &StabilityResult) -> Value {
+fn equilibrium_json(model: &SpmModel, eq: &Equilibrium, st: &StabilityResult) -> Value {
     let line = eq.lines.first();
     json!({
+        "surge_drift_damping_n_s_m": model.surge_drift_damping_at(eq.heading_rad),
         "heading_deg": eq.heading_rad.to_degrees(),
         "position_m": eq.position_m,
         "hawser_tension_n": eq.lines.iter().fold(0.0, |sum, l| sum + l.tension_n),
@@ -842,7 +941,7 @@ pub fn equilibrium(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&Hyd
     let mut solutions = Vec::new();
     for (i, eq) in eqs.iter().enumerate() {
         let st = at(case, lc, "analysis.equilibrium", linear_stability(&model, eq))?;
-        let mut v = equilibrium_json(eq, &st);
+        let mut v = equilibrium_json(&model, eq, &st);
         // The mooring elements' and lines' tensions (the first equilibrium's line profiles plotted).
         v["element_tensions_n"] =
             super::mooring::spm_equilibrium_tensions(&model, eq, (i == 0).then_some(dir))?;
@@ -881,7 +980,7 @@ pub fn stability(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&Hydro
         "period_s": st.period_s,
         "routh_stable": st.routh_stable,
         "characteristic_polynomial": st.characteristic,
-        "equilibrium": equilibrium_json(&eq, &st),
+        "equilibrium": equilibrium_json(&model, &eq, &st),
         "vessel_inputs": vessel_inputs(case, lc, db.as_ref())?,
     });
     write_json(&dir.join("stability.json"), &out)?;
@@ -981,11 +1080,15 @@ pub fn simulate(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroD
         };
         let drift = drift_table(case, lc, db.as_ref())?;
         check_coverage(case, lc, &drift)?;
-        let (qtf, composition) = (drift.qtf, drift.composition);
+        let ckey = format!("{key}.surge_drift_damping_n_s_m");
+        let given = spec.surge_drift_damping_n_s_m.map(|_| ckey.as_str());
+        let gradient = gradient_method(case, lc, db.as_ref(), &drift, waves.direction_deg, given)?;
+        let composition = drift.composition;
+        let qtf = gradient.as_ref().map_or(&drift.qtf, |g| &g.qtf);
         let (sea, _) = sea(case, lc)?;
         let water = build::water(case, lc)?;
         let drift = IrregularDrift::about_equilibrium(
-            &qtf,
+            qtf,
             composition,
             sea.components(),
             sea.repeat_period_s(),
@@ -996,13 +1099,14 @@ pub fn simulate(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroD
             choice,
             fan,
         );
-        model.drift = DriftLoads::Irregular(Box::new(at(case, lc, "drift", drift)?));
-        model.surge_drift_damping_n_s_m = non_negative(
-            case,
-            lc,
-            &format!("{key}.surge_drift_damping_n_s_m"),
-            spec.surge_drift_damping_n_s_m.unwrap_or(0.0),
-        )?;
+        let mut drift = at(case, lc, "drift", drift)?;
+        if let Some(g) = &gradient {
+            let d = g.damping(sea.components(), waves.direction_deg.to_radians());
+            drift = drift.with_damping(at(case, lc, "drift", d)?);
+        }
+        model.drift = DriftLoads::Irregular(Box::new(drift));
+        model.surge_drift_damping_n_s_m =
+            non_negative(case, lc, &ckey, spec.surge_drift_damping_n_s_m.unwrap_or(0.0))?;
     }
     let y0 = match (spec.initial_position_m, spec.initial_heading_deg) {
         (Some(p), Some(h)) => [p[0], p[1], h.to_radians(), 0.0, 0.0, 0.0],

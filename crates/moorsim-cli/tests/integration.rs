@@ -31,6 +31,8 @@ mod reproducible;
 mod safety;
 #[path = "spm.rs"]
 mod spm;
+#[path = "spm_drift_damping.rs"]
+mod spm_drift_damping;
 #[path = "strip.rs"]
 mod strip;
 #[path = "surge_hydrodb.rs"]

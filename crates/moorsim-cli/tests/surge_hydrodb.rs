@@ -238,65 +238,80 @@ record_duration_s = 3600.0
 /// `[analysis.bem] drift_damping_speed_m_s` computes the wave drift damping
 /// by the low-speed panel method (issue 17) into the database
 /// (`wave_drift_damping`, method "panel_low_speed"), and the surge analysis
-/// of the same case uses it (the database's damping, not Aranha's).
-/// Session 10: the chain works up to the surge analysis, which refuses the
-/// spectral mean B̄₁ = −3717 N·s/m of this body as negative. That is this
-/// body's physics, not the sign error found on warped meshes (the box's panels
-/// are planar, its waterline was always found): B₁(ω = 1.2 rad/s) = −29062
-/// N·s/m³ dominates, and Aranha's estimate from the zero-speed drift has the
-/// same sign and size there (−37149): past the drift peak of the box's
-/// heave/pitch response the drift falls in magnitude with ω, and the
-/// encounter-frequency shift lowers it (docs/validation/bem.md). The test
-/// needs a body and spectrum whose B₁ is positive by physics; run with
-/// `--ignored`.
+/// of the same case uses it (the database's damping, not Aranha's). Session
+/// 10 tried a box barge, whose spectral mean B̄₁ is negative by physics
+/// (past its heave/pitch drift peak, docs/validation/bem.md), which the
+/// surge analysis refuses; this is the tanker of `wichers-drift-damping`
+/// (reduced as in tests/reproducible.rs: 12 × 4 panels per half, 13 ω, head
+/// seas) in Table 4.1's spectrum 1 (Hs 12.5 m, T1 14.1 s), whose B̄₁ > 0.
+/// Independent reference: the hand integral 2∫S(ω)D(ω)dω of the computed
+/// database's own table (PM spectrum written out here; D linear in ω and
+/// held outside the table, as the analysis reads it; trapezoid on 20000
+/// steps over 0.1–4 rad/s). The analysis integrates adaptively over the
+/// spectrum's band (1e-8 of the variance left out): tolerance 0.1 %.
 #[test]
-#[ignore = "this box's spectral mean B1 is negative by physics (B1(1.2 rad/s) = -29062 with Aranha's sign, past its heave/pitch drift peak), which the surge analysis refuses: needs another body/spectrum (docs/validation/bem.md, issue 17); run with --ignored"]
 fn a_computed_wave_drift_damping_feeds_the_surge_analysis() {
     let dir = common::scratch("surge-chain-b1");
-    let text = r#"
-title = "box barge: panel method with B1 then slow surge"
-[environment]
-water_depth_m = "infinite"
-rho_kg_m3 = 1025.0
-g_m_s2 = 9.81
-[environment.waves]
-spectrum = "pierson-moskowitz"
-hs_m = 2.0
-tp_s = 7.85
-direction_deg = 180.0
-[body]
-mesh = { type = "box", length_m = 40.0, beam_m = 10.0, draft_m = 5.0, panels_along = 12, panels_across = 4, panels_depth = 3 }
-cog_m = [0.0, 0.0, -1.0]
-radii_of_gyration_m = [3.5, 11.5, 11.5]
-[analysis.bem]
-omega_rad_s = [0.3, 0.5, 0.7, 0.9, 1.2, 1.6, 2.0]
-headings_deg = [180.0]
-drift = ["far_field"]
-drift_damping_speed_m_s = 0.2
-[mooring]
-surge_stiffness_n_m = 2.0e4
-[damping]
-surge_linear_n_s_m = 2.0e4
-[drift]
-damping_model = "hydrodb"
-[analysis.surge_spectral]
-record_duration_s = 3600.0
-"#;
-    let s = summary(&dir, text);
+    common::copy_example_data(&dir);
+    let full = std::fs::read_to_string(common::examples_dir().join("wichers-drift-damping.toml")).unwrap();
+    let mut root: toml::Table = full
+        .replace(
+            "panels_along = 24, panels_girth = 6",
+            "panels_along = 12, panels_girth = 4",
+        )
+        .parse()
+        .unwrap();
+    let cases = root.get_mut("load_case").and_then(|c| c.as_array_mut()).unwrap();
+    cases.truncate(1);
+    let path = dir.join("b1.toml");
+    std::fs::write(&path, toml::to_string(&root).unwrap()).unwrap();
+    let out = dir.join("b1-out");
+    let o = common::moorsim(&["run", path.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", common::text(&o));
+    let s = common::read_summary(&out);
     let lc = &s["load_cases"][0];
-    let b1 = &lc["bem"]["wave_drift_damping"];
-    assert_eq!(b1["method"], "panel_low_speed", "{b1}");
-    let surge: Vec<f64> = b1["values"][0]
-        .as_array()
-        .expect("values")
-        .iter()
-        .map(|row| common::num(&row[0]))
-        .collect();
-    println!("box B1 (head seas, surge) {surge:?}");
-    assert!(surge.iter().all(|v| v.is_finite()));
     let v = &lc["surge_spectral"]["vessel_inputs"];
     assert_eq!(v["drift_damping"], "hydrodb", "{v}");
+    let db: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("spectrum-1/hydrodb.json")).unwrap()).unwrap();
+    let b1 = &db["wave_drift_damping"][0];
+    assert_eq!(b1["method"], "panel_low_speed", "{b1}");
+    let w: Vec<f64> = db["omega_rad_s"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(common::num)
+        .collect();
+    let d: Vec<f64> = b1["values"][0]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| common::num(&r[0]))
+        .collect();
+    let (hs, t1) = (12.5_f64, 14.1_f64);
+    let bb = (2.0 * std::f64::consts::PI / 1.225_416_702_465_177_6_f64).powi(4) / t1.powi(4);
+    let aa = bb * hs * hs / 4.0;
+    let dl = |x: f64| {
+        if x <= w[0] {
+            return d[0];
+        }
+        match w.windows(2).position(|p| x < p[1]) {
+            Some(i) => d[i] + (x - w[i]) / (w[i + 1] - w[i]) * (d[i + 1] - d[i]),
+            None => d[d.len() - 1],
+        }
+    };
+    let (lo, hi, n) = (0.1, 4.0, 20_000);
+    let dx = (hi - lo) / n as f64;
+    let hand: f64 = (0..=n)
+        .map(|k| {
+            let x = lo + k as f64 * dx;
+            let wt = if k == 0 || k == n { 0.5 } else { 1.0 };
+            wt * dx * 2.0 * aa / x.powi(5) * (-bb / x.powi(4)).exp() * dl(x)
+        })
+        .sum();
     let mean = common::num(&lc["surge_spectral"]["mean_drift_damping_n_s_m"]);
-    println!("box: mean drift damping {mean} N·s/m");
-    assert!(mean.is_finite() && mean > 0.0, "{mean}");
+    println!("tanker (12 x 4): mean drift damping {mean:.1} N s/m, hand {hand:.1}");
+    assert!(hand > 0.0, "{hand}");
+    assert!((mean - hand).abs() <= 1e-3 * hand, "{mean} vs {hand}");
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -285,7 +285,11 @@ pub fn earth_fixed_frequencies(
 /// for the surge analyses (current co-linear with head waves, U = V), the
 /// SPM model's drift loads for a vessel at any heading
 /// (`moorsim_sim::drift_loads`). V = 0 returns the table unchanged.
-pub fn current_shifted_qtf(qtf: &DiagonalQtf, current_along_waves_m_s: f64, water: &Water) -> Result<DiagonalQtf> {
+pub fn current_shifted_qtf(
+    qtf: &DiagonalQtf,
+    current_along_waves_m_s: f64,
+    water: &Water,
+) -> Result<DiagonalQtf> {
     let w_star = earth_fixed_frequencies(qtf.omega_rad_s(), current_along_waves_m_s, water)?;
     let probe = qtf.curve(DriftMode::Surge, Heading::from_degrees(0.0));
     let rows = |m: DriftMode| qtf.tabulated(m).to_vec();
@@ -297,7 +301,10 @@ pub fn current_shifted_qtf(qtf: &DiagonalQtf, current_along_waves_m_s: f64, wate
         rows(DriftMode::Yaw),
         probe.interpolation(),
         probe.below_table(),
-        &format!("{} at the earth-fixed frequency (current {current_along_waves_m_s} m/s along the waves)", qtf.name()),
+        &format!(
+            "{} at the earth-fixed frequency (current {current_along_waves_m_s} m/s along the waves)",
+            qtf.name()
+        ),
     )
 }
 

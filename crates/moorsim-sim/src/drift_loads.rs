@@ -37,8 +37,8 @@ use moorsim_core::environment::Water;
 use moorsim_core::error::{Error, Result};
 use moorsim_core::interp::PeriodicSpline;
 use moorsim_hydro::{
-    ComposedQtf, DiagonalQtf, DriftForceRecord, DriftMode, Heading, QtfComposition, QtfMatrix,
-    drift_force_record_fft,
+    ComposedQtf, DiagonalQtf, DriftDampingTable, DriftForceRecord, DriftMode, Heading, QtfComposition,
+    QtfMatrix, drift_force_record_fft,
 };
 use moorsim_waves::WaveComponents;
 use moorsim_waves::dispersion::wave_number;
@@ -130,12 +130,11 @@ impl SurgeDriftDamping {
     ) -> Result<SurgeDriftDamping> {
         let values = |h: f64| {
             let curve = damping.curve(DriftMode::Surge, Heading::from_radians(h));
-            let b: f64 = components
-                .components
-                .iter()
-                .map(|c| c.amplitude_m * c.amplitude_m * curve.eval(c.omega_rad_s))
-                .sum();
-            [b, 0.0, 0.0]
+            [
+                DriftDampingTable::from_curve(curve).mean_damping_series_n_s_m(components),
+                0.0,
+                0.0,
+            ]
         };
         let [spline, _, _] = heading_splines("surge wave drift damping", values)?;
         Ok(SurgeDriftDamping {

@@ -198,13 +198,26 @@ fn loads(
     Ok(names)
 }
 
-/// The slow drift of the mean-direction sea about the initial pose.
-fn slow_drift(case: &Case, lc: &LoadCase, db: &HydroDb, sea: &Sea, eta0: &[f64; 6]) -> Result<DriftLoads> {
+/// The slow drift of the mean-direction sea about the initial pose, with
+/// the database's surge wave drift damping and the current by the gradient
+/// method when `[drift] damping_model` chooses it (as the 3-DOF analyses,
+/// [`super::spm::gradient_method`]; `constant` names the user's constant
+/// damping key when it is given).
+fn slow_drift(
+    case: &Case,
+    lc: &LoadCase,
+    db: &HydroDb,
+    sea: &Sea,
+    eta0: &[f64; 6],
+    constant: Option<&str>,
+) -> Result<DriftLoads> {
     let drift = super::spm::drift_table(case, lc, Some(db))?;
     super::spm::check_coverage(case, lc, &drift)?;
     let water = build::water(case, lc)?;
+    let direction_deg = sea.direction_rad.to_degrees();
+    let gradient = super::spm::gradient_method(case, lc, Some(db), &drift, direction_deg, constant)?;
     let d = IrregularDrift::about_equilibrium(
-        &drift.qtf,
+        gradient.as_ref().map_or(&drift.qtf, |g| &g.qtf),
         drift.composition,
         sea.mean.components(),
         sea.mean.repeat_period_s(),
@@ -215,7 +228,16 @@ fn slow_drift(case: &Case, lc: &LoadCase, db: &HydroDb, sea: &Sea, eta0: &[f64; 
         DriftAmplitudeModel::LargeAmplitude,
         DriftFan::default(),
     );
-    Ok(DriftLoads::Irregular(Box::new(at(case, lc, "drift", d)?)))
+    let mut d = at(case, lc, "drift", d)?;
+    if let Some(g) = &gradient {
+        d = d.with_damping(at(
+            case,
+            lc,
+            "drift",
+            g.damping(sea.mean.components(), sea.direction_rad),
+        )?);
+    }
+    Ok(DriftLoads::Irregular(Box::new(d)))
 }
 
 /// Statistics and extremes of one record after the transient.
@@ -445,7 +467,10 @@ fn run_seeds(
             }
             m.waves = Some(w);
             if spec.regular_wave.is_none() && spec.slow_drift.unwrap_or(true) {
-                m.drift = Some(slow_drift(case, lc, db, s, eta0)?);
+                let constant = spec
+                    .surge_drift_damping_n_s_m
+                    .map(|_| key("surge_drift_damping_n_s_m"));
+                m.drift = Some(slow_drift(case, lc, db, s, eta0, constant.as_deref())?);
             }
         }
         let settings = SimulationSettings {

@@ -23,7 +23,6 @@ use moorsim_sim::current_load::{AngularCoefficients, CurrentCoefficients, Curren
 use moorsim_sim::drift_loads::{
     DriftAmplitudeModel, DriftFan, DriftLoads, IrregularDrift, MeanDrift, RegularDrift, SurgeDriftDamping,
 };
-use moorsim_waves::{WaveComponent, WaveComponents};
 use moorsim_sim::dynamic_current_strips::StripCurrentModel;
 use moorsim_sim::equilibrium::{Equilibrium, find_equilibria};
 use moorsim_sim::hawser::HawserCurve;
@@ -39,6 +38,7 @@ use moorsim_sim::stability::{StabilityClass, StabilityResult, mean_model, stabil
 use moorsim_sim::stability_map::{principal_equilibrium, stability_map as sweep};
 use moorsim_sim::wind_load::{GustDensity, GustRecord, GustSpectrum, WindCoefficients};
 use moorsim_waves::synthesis::{SynthesisOptions, SynthesisedSea};
+use moorsim_waves::{WaveComponent, WaveComponents};
 
 use super::build::{self, at, non_negative, positive};
 use crate::case::schema::{CompositionSpec, DriftDampingModel};
@@ -663,15 +663,24 @@ fn cross_flow(
 /// surge drift damping D(ω, ψ_r) at the earth-fixed frequency of the
 /// current's component along the waves, and the current's velocity.
 pub(crate) struct GradientMethod {
-    qtf: DiagonalQtf,
+    pub(crate) qtf: DiagonalQtf,
     damping: DiagonalQtf,
     current_velocity_m_s: [f64; 2],
 }
 
 impl GradientMethod {
     /// B̄₁(ψ_r) of `components` travelling towards `direction_rad`.
-    fn damping(&self, components: &WaveComponents, direction_rad: f64) -> moorsim_core::Result<SurgeDriftDamping> {
-        SurgeDriftDamping::new(&self.damping, components, direction_rad, self.current_velocity_m_s)
+    pub(crate) fn damping(
+        &self,
+        components: &WaveComponents,
+        direction_rad: f64,
+    ) -> moorsim_core::Result<SurgeDriftDamping> {
+        SurgeDriftDamping::new(
+            &self.damping,
+            components,
+            direction_rad,
+            self.current_velocity_m_s,
+        )
     }
 }
 
@@ -681,7 +690,7 @@ impl GradientMethod {
 /// `constant_key` is refused) or `none` (the user's constant, default 0,
 /// on the surge velocity alone, and the still-water drift with a current:
 /// today's behaviour). `None`: no computed damping.
-fn gradient_method(
+pub(crate) fn gradient_method(
     case: &Case,
     lc: &LoadCase,
     db: Option<&HydroDb>,
@@ -693,8 +702,10 @@ fn gradient_method(
     let model = lc.spec.drift.as_ref().and_then(|d| d.damping_model);
     let stored = match (db, &drift.hydro) {
         (Some(db), Some(h)) => {
+            // Linear in ω and held outside the table, as the surge analyses read it.
             let options = DriftQtfOptions {
-                interpolation: Interpolation::MonotoneCubic,
+                interpolation: Interpolation::Linear,
+                below: moorsim_hydro::BelowTable::Clamp,
                 ..DriftQtfOptions::default()
             };
             at(

@@ -561,7 +561,8 @@ impl CumminsModel {
         if let Some(w) = &self.wind {
             add3(w.loads(t_s, psi, nu_s[0], nu_s[1]));
         }
-        f[0] -= self.surge_drift_damping_n_s_m * nu_s[0];
+        let b1 = self.drift.as_ref().map_or(0.0, |d| d.surge_damping_n_s_m(psi));
+        f[0] -= (self.surge_drift_damping_n_s_m + b1) * nu_s[0];
         let rd = &self.roll_damping;
         f[3] -= rd.linear_n_m_s * nu[3] + rd.quadratic_n_m_s2 * nu[3] * nu[3].abs();
         let eh = [0.0, 0.0, eta[2], eta[3], eta[4], 0.0];

@@ -463,13 +463,19 @@ impl DriftLoads {
     /// the model's −B̄₁·u on the surge velocity u (the current's part of the
     /// relative velocity is in the mean drift).
     pub fn surge_damping_n_s_m(&self, heading_rad: f64) -> f64 {
-        let d = match self {
+        self.surge_damping().map_or(0.0, |d| d.damping_n_s_m(heading_rad))
+    }
+
+    /// The wave drift damping and the current it was made for (the
+    /// gradient method), if the drift carries one: a model whose current
+    /// changes must rebuild its drift then.
+    pub fn surge_damping(&self) -> Option<&SurgeDriftDamping> {
+        match self {
             DriftLoads::None => None,
             DriftLoads::Regular(r) => r.damping.as_ref(),
             DriftLoads::Irregular(i) => i.mean.damping.as_ref(),
             DriftLoads::MeanOf(m) => m.damping.as_ref(),
-        };
-        d.map_or(0.0, |d| d.damping_n_s_m(heading_rad))
+        }
     }
 
     /// Loads at time t (regular: the mean drift at the instantaneous heading).

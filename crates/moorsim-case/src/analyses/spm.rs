@@ -1338,6 +1338,13 @@ impl MapAxis {
                 "environment.current",
                 "the current-speed axis needs a current (give its speed > 0)",
             )),
+            // The gradient method's drift (frequency shift and B̄₁ V_c) is
+            // made for the case's current speed; a map over that speed
+            // would keep it fixed.
+            MapAxis::CurrentSpeed if base.drift.surge_damping().is_some() => Some((
+                "drift.damping_model",
+                "the current-speed axis cannot be combined with the computed wave drift damping (its current correction is made for the load case's current): set `damping_model = \"none\"`, or give one load case per current speed",
+            )),
             _ => None,
         }
     }

@@ -36,6 +36,9 @@ use crate::case::{Case, LoadCase};
 use crate::output::{write_columns, write_json};
 use crate::plot::{LinePlot, Series};
 
+#[path = "cummins_calm.rs"]
+mod calm;
+
 const KEY: &str = "analysis.cummins";
 const DOF_NAMES: [&str; 6] = ["surge_m", "sway_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg"];
 
@@ -538,6 +541,16 @@ pub fn run(case: &Case, lc: &LoadCase, dir: &Path, computed: Option<&HydroDb>) -
             "needs the vessel's hydrodynamic database: [vessel] hydrodb, wamit or capytaine, or an [analysis.bem] of this load case",
         )
     })?;
+    if lc.spec.mooring.as_ref().is_some_and(|m| m.calm_buoy.is_some()) {
+        return calm::run(case, lc, dir, &spec, &steps, &db);
+    }
+    if spec.buoy_hydrodb.is_some() {
+        bail!(case.key_error(
+            lc,
+            &key("buoy_hydrodb"),
+            "is the CALM buoy's database: it needs a [mooring.calm_buoy] (and the buoy's legs)"
+        ));
+    }
     let (model, at_g, eta0, names) = model(case, lc, &spec, &db)?;
     let seeds = seeds(case, lc, &spec)?;
     let Runs {

@@ -104,6 +104,12 @@ fn segment(case: &Case, lc: &LoadCase, key: &str, s: &SegmentSpec) -> Result<Lin
     })
 }
 
+/// The lines with `attach = "calm-buoy"` (fairleads from the buoy centre
+/// at the waterline), for the 6-DOF CALM buoy of `[analysis.cummins]`.
+pub(crate) fn buoy_lines(case: &Case, lc: &LoadCase) -> Result<Vec<MooringLine>> {
+    Ok(case_lines(case, lc)?.buoy)
+}
+
 fn case_lines(case: &Case, lc: &LoadCase) -> Result<CaseLines> {
     let mut out = CaseLines::default();
     let Some(list) = lc.spec.mooring.as_ref().and_then(|m| m.line.as_ref()) else {

@@ -70,4 +70,7 @@ pub struct CumminsSpec {
     pub roll_damping_quadratic_n_m_s2: Option<f64>,
     pub surge_drift_damping_n_s_m: Option<f64>,
     pub tabulate_lines: Option<bool>,
+    /// With `[mooring.calm_buoy]`: the buoy's hydrodynamic database
+    /// (moorsim-hydrodb JSON, path from the case file): the two-body model.
+    pub buoy_hydrodb: Option<String>,
 }

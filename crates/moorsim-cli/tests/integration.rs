@@ -11,6 +11,8 @@ mod common;
 mod bem;
 #[path = "cache.rs"]
 mod cache;
+#[path = "calm_6dof_case.rs"]
+mod calm_6dof_case;
 #[path = "chain.rs"]
 mod chain;
 #[path = "cli.rs"]

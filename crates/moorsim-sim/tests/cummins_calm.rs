@@ -128,6 +128,7 @@ fn calm(tanker: CumminsModel, mut buoy: CumminsModel, with_hawser: bool) -> TwoB
         buoy,
         hawser,
         buoy_drag: None,
+        buoy_skirt: None,
     }
 }
 
@@ -309,6 +310,7 @@ fn buoy_heave_and_pitch_follow_the_database_rao() {
             buoy: buoy.clone(),
             hawser: None,
             buoy_drag: None,
+            buoy_skirt: None,
         };
         m.tanker.waves = Some(waves(&m.tanker, &barge_db(), &seas, 200.0));
         m.buoy.waves = Some(waves(&m.buoy, &db, &seas, 200.0));
@@ -389,6 +391,55 @@ fn environment(tanker: &CumminsModel) -> Environment {
 
 const CURRENT_M_S: f64 = 0.5;
 
+/// The co-linear equilibrium of a 3-DOF CALM system.
+fn co_linear(system: &CalmSystem) -> moorsim_sim::mooring::calm_buoy::CalmEquilibrium {
+    system
+        .equilibria(12)
+        .expect("3-DOF equilibria")
+        .into_iter()
+        .find(|e| e.q[2].abs() < 1e-6 && e.q[1].abs() < 1e-6)
+        .expect("the co-linear 3-DOF equilibrium")
+}
+
+/// The buoy's set-down Δz by its own heave balance, independent of the
+/// 6-DOF model: ρ g A_wp Δz = F_z, the legs' vertical pull at the 3-DOF
+/// equilibrium with the fairleads set down by Δz, plus the hawser's (its
+/// buoy end Δz below the tanker's, at the waterline: T (−Δz)/ℓ upwards),
+/// by fixed-point iteration (each step re-solves the 3-DOF equilibrium at
+/// the new fairlead height). A_wp is the buoy mesh's waterplane, the
+/// 32-gon inscribed in R (n/2 R² sin 2π/n, 0.64 % under πR²), ρ 1025,
+/// g 9.81 (the database's). The tilt is left out (see the test). Returns
+/// Δz (negative: down) and the 3-DOF equilibrium there.
+fn heave_balanced(three: &CalmSystem) -> (f64, moorsim_sim::mooring::calm_buoy::CalmEquilibrium) {
+    let n = 32.0;
+    let a_wp = 0.5 * n * BUOY_RADIUS_M * BUOY_RADIUS_M * (2.0 * PI / n).sin();
+    let c33 = 1025.0 * 9.81 * a_wp;
+    let mut dz = 0.0;
+    for _ in 0..30 {
+        let mut s = three.clone();
+        for l in &mut s.buoy.legs.lines {
+            l.fairlead_body_m[2] += dz;
+        }
+        let eq = co_linear(&s);
+        let pose = moorsim_sim::mooring::Pose::planar(eq.q[3], eq.q[4], 0.0);
+        let legs_fz: f64 = s
+            .buoy
+            .legs
+            .lines
+            .iter()
+            .map(|l| l.state(&pose).expect("leg").force_n[2])
+            .sum();
+        let ell = (three.hawser.fairlead_m[0] - three.hawser.anchor_m[0] + eq.q[0] - eq.q[3]).hypot(dz);
+        let hawser_fz = eq.hawser_tension_n * (-dz) / ell.max(1.0);
+        let next = (legs_fz + hawser_fz) / c33;
+        if (next - dz).abs() < 1e-6 {
+            return (next, eq);
+        }
+        dz = next;
+    }
+    panic!("the heave balance did not converge");
+}
+
 /// (c) The mean hawser tension and buoy offset in steady current (0.5 m/s
 /// towards 180°), wind (15 m/s towards 180°) and the mean drift of a PM
 /// sea (Hs 2 m, Tp 9 s, towards 180°; no first-order waves) against the
@@ -407,13 +458,16 @@ const CURRENT_M_S: f64 = 0.5;
 /// vertical span; the hawser and the legs tilt it), which moves the leg
 /// fairleads and the hawser's ends. The set-down changes the legs'
 /// horizontal stiffness: with the 3-DOF fairleads at the keel's rest
-/// height the buoy offset differs by +2.8 %, so the 3-DOF model is solved
-/// again with its fairleads at the 6-DOF mean fairlead height (as
-/// tests/cummins_spm.rs does for the turret). What is left is the tilt
-/// (0.09°: the fairleads move 0.005 m, 0.4 % of the 1.2 m offset) and the
-/// hawser's inclination (its ends at the waterline, the buoy set down:
+/// height the buoy offset differs by +2.8 %, so the 3-DOF reference has its
+/// fairleads at the set-down of the buoy's own heave balance
+/// ([`heave_balanced`]: ρ g A_wp Δz = the legs' and the hawser's vertical
+/// pull at the 3-DOF equilibrium, iterated; independent of the 6-DOF run,
+/// whose mean heave it also checks). What is left is the tilt (0.09°: the
+/// fairleads move 0.005 m, 0.4 % of the 1.2 m offset) and the hawser's
+/// inclination (its ends at the waterline, the buoy set down:
 /// 1 − cos α ≈ 0.7²/(2·60²) = 7e-5): tolerances 1 % of the buoy offset and
-/// 0.1 % of the tension (measured +0.006 %).
+/// 0.1 % of the tension, and 1 % of the set-down (the heave balance leaves
+/// out the tilt's change of the fairleads' heights, ≈ 0.005 m of 0.73 m).
 #[test]
 fn mean_hawser_tension_and_buoy_offset_match_the_3dof_calm_equilibrium() {
     let (tanker, buoy) = bodies();
@@ -442,11 +496,7 @@ fn mean_hawser_tension_and_buoy_offset_match_the_3dof_calm_equilibrium() {
             SpreadMooring { lines: legs(0.0) },
         ),
     };
-    let eqs = three.equilibria(12).expect("3-DOF equilibria");
-    let eq = eqs
-        .iter()
-        .find(|e| e.q[2].abs() < 1e-6 && e.q[1].abs() < 1e-6)
-        .expect("the co-linear 3-DOF equilibrium");
+    let eq = co_linear(&three);
     let q = eq.q;
     let offset3 = q[3].hypot(q[4]);
     println!(
@@ -508,30 +558,28 @@ fn mean_hawser_tension_and_buoy_offset_match_the_3dof_calm_equilibrium() {
         tilt.to_degrees(),
         tension6 / 1e3
     );
-    let dt = tension6 / eq.hawser_tension_n - 1.0;
     let doff_rest = offset6 / offset3 - 1.0;
-    // The 3-DOF legs' fairleads at the 6-DOF mean fairlead height.
-    let mut set_down = three.clone();
-    for l in &mut set_down.buoy.legs.lines {
-        l.fairlead_body_m[2] += bm[2];
-    }
-    let eq2 = set_down
-        .equilibria(12)
-        .expect("3-DOF equilibria")
-        .into_iter()
-        .find(|e| e.q[2].abs() < 1e-6 && e.q[1].abs() < 1e-6)
-        .expect("the co-linear 3-DOF equilibrium");
+    // The 3-DOF legs' fairleads at the set-down of an independent heave
+    // balance (not the 6-DOF run's).
+    let (dz, eq2) = heave_balanced(&three);
     let offset3_set_down = eq2.q[3].hypot(eq2.q[4]);
+    let dt = tension6 / eq2.hawser_tension_n - 1.0;
     let doff = offset6 / offset3_set_down - 1.0;
     println!(
-        "hawser {:+.4} %, buoy offset {:+.3} % (3-DOF fairleads at the keel's rest height: {:+.3} %; fairlead shift by the tilt {:.4} m = {:.2} % of the offset); 3-DOF set-down hawser {:.2} kN",
+        "heave balance: set-down {dz:.4} m (6-DOF mean heave {:.4} m, {:+.2} %); 3-DOF there: buoy offset {offset3_set_down:.4} m, hawser {:.2} kN",
+        bm[2],
+        100.0 * (bm[2] / dz - 1.0),
+        eq2.hawser_tension_n / 1e3
+    );
+    println!(
+        "hawser {:+.4} %, buoy offset {:+.3} % (3-DOF fairleads at the keel's rest height: {:+.3} %; fairlead shift by the tilt {:.4} m = {:.2} % of the offset)",
         100.0 * dt,
         100.0 * doff,
         100.0 * doff_rest,
         (BUOY_DRAFT_M + m.buoy.cog_m[2]) * tilt,
         100.0 * (BUOY_DRAFT_M + m.buoy.cog_m[2]) * tilt / offset3,
-        eq2.hawser_tension_n / 1e3
     );
     assert!(dt.abs() < 1e-3);
     assert!(doff.abs() < 0.01);
+    assert!((bm[2] / dz - 1.0).abs() < 0.01);
 }

@@ -21,7 +21,7 @@ use moorsim_core::WaterDepth;
 use moorsim_hydro::{HydroDb, move_reference_point};
 use moorsim_sim::cummins::{
     BodyHawser, BuoyCurrentDrag, CumminsModel, CumminsOptions, FirstOrderWaveLoads, InitialState,
-    MemoryMethod, SimulationSettings, TwoBodyModel, simulate_two_bodies,
+    MemoryMethod, SimulationSettings, SkirtDrag, TwoBodyModel, simulate_two_bodies,
 };
 use moorsim_sim::mooring::{CalmBuoy, Element, SpreadMooring};
 
@@ -34,14 +34,9 @@ use crate::case::schema_cummins::CumminsSpec;
 use crate::case::{Case, LoadCase};
 use crate::output::{write_columns, write_json};
 
-/// The buoy's model: its database (the `buoy_hydrodb` key), the legs about
-/// its G, the hull drag; and its database moved to G.
-fn buoy(
-    case: &Case,
-    lc: &LoadCase,
-    spec: &CumminsSpec,
-    current_m_s: [f64; 2],
-) -> Result<(CumminsModel, HydroDb, BuoyCurrentDrag)> {
+/// The buoy's database (the `buoy_hydrodb` key), read and checked against
+/// the case's water depth before anything costly is built.
+fn buoy_database(case: &Case, lc: &LoadCase, spec: &CumminsSpec) -> Result<HydroDb> {
     let k = key("buoy_hydrodb");
     let Some(path) = spec.buoy_hydrodb.as_deref() else {
         bail!(case.key_error(
@@ -67,16 +62,30 @@ fn buoy(
             lc,
             &k,
             format!(
-                "the buoy's database is for water depth {} but the case's is {}: solve the buoy in the case's depth",
+                "the buoy's database {} is for water depth {} but the case's is {}: solve the buoy in the case's depth",
+                file.display_name,
                 db.water_depth_m.map_or("infinite".to_string(), |h| format!("{h} m")),
                 depth.map_or("infinite".to_string(), |h| format!("{h} m"))
             )
         ));
     }
+    Ok(db)
+}
+
+/// The buoy's model from its database `db`: the legs about its G, the
+/// hull drag; and its database moved to G.
+fn buoy(
+    case: &Case,
+    lc: &LoadCase,
+    db: &HydroDb,
+    current_m_s: [f64; 2],
+) -> Result<(CumminsModel, HydroDb, BuoyCurrentDrag)> {
+    let k = key("buoy_hydrodb");
+    let water = super::super::build::water(case, lc)?;
     let mut options = CumminsOptions::default();
     let carried = db.omega_rad_s.len().saturating_sub(2) & !1;
     options.fit.max_order = options.fit.max_order.min(carried.max(2));
-    let mut model = at(case, lc, &k, CumminsModel::from_db(&db, options))?;
+    let mut model = at(case, lc, &k, CumminsModel::from_db(db, options))?;
     let z_g = model.cog_m[2];
     let lines = super::super::mooring::buoy_lines(case, lc)?;
     if lines.is_empty() {
@@ -108,8 +117,52 @@ fn buoy(
         hull.linear_damping_n_s_m = c;
     }
     hull.rho_kg_m3 = water.rho_kg_m3;
-    let at_g = at(case, lc, &k, move_reference_point(&db, model.cog_m))?;
+    let at_g = at(case, lc, &k, move_reference_point(db, model.cog_m))?;
     Ok((model, at_g, BuoyCurrentDrag { hull, current_m_s }))
+}
+
+/// The buoy's skirt (`buoy_skirt_diameter_m`, at the keel of
+/// `[mooring.calm_buoy]`), or none.
+fn skirt(
+    case: &Case,
+    lc: &LoadCase,
+    spec: &CumminsSpec,
+    buoy: &CumminsModel,
+    hull: &CalmBuoy,
+) -> Result<Option<SkirtDrag>> {
+    let Some(d) = spec.buoy_skirt_diameter_m else {
+        if spec.buoy_skirt_drag_coefficient.is_some() {
+            bail!(case.key_error(
+                lc,
+                &key("buoy_skirt_drag_coefficient"),
+                "a skirt drag coefficient without a skirt: give buoy_skirt_diameter_m too"
+            ));
+        }
+        return Ok(None);
+    };
+    let k = key("buoy_skirt_diameter_m");
+    let outer = 0.5 * positive(case, lc, &k, d)?;
+    if outer <= 0.5 * hull.diameter_m {
+        bail!(case.key_error(
+            lc,
+            &k,
+            format!(
+                "the skirt ({d} m) must be wider than the buoy's hull ([mooring.calm_buoy] diameter_m = {} m)",
+                hull.diameter_m
+            )
+        ));
+    }
+    let skirt = SkirtDrag {
+        inner_radius_m: 0.5 * hull.diameter_m,
+        outer_radius_m: outer,
+        z_from_g_m: -hull.draft_m - buoy.cog_m[2],
+        drag_coefficient: spec
+            .buoy_skirt_drag_coefficient
+            .unwrap_or(SkirtDrag::DEFAULT_DRAG_COEFFICIENT),
+        rho_kg_m3: hull.rho_kg_m3,
+    };
+    at(case, lc, &key("buoy_skirt_drag_coefficient"), skirt.validate())?;
+    Ok(Some(skirt))
 }
 
 /// The hawser (the tanker's first mooring element, a `[[mooring.hawser]]`)
@@ -140,19 +193,61 @@ fn hawser(
 }
 
 /// The tanker's start: `initial_position_m` / `initial_heading_deg`, or at
-/// rest heading into the current (or the waves, or towards −x) with its
-/// hawser just taut to the buoy at the origin.
+/// rest heading into the current (heading 0 without one), downstream of the
+/// buoy at the origin with its hawser just taut. The
+/// heading is wrapped to (−180°, 180°], as the yaw of the records is
+/// continued from it (a current towards 180° gives 0°, not 360°).
 fn start(spec: &CumminsSpec, eta0: &[f64; 6], tanker: &CumminsModel, hawser: &BodyHawser) -> [f64; 6] {
+    use std::f64::consts::PI;
     if spec.initial_position_m.is_some() {
         return *eta0;
     }
     let psi = match &tanker.current {
-        Some(c) if c.speed_m_s > 0.0 => c.direction_rad + std::f64::consts::PI,
+        Some(c) if c.speed_m_s > 0.0 => wrap_pi(c.direction_rad + PI),
         _ => 0.0,
     };
     let (s, c) = psi.sin_cos();
     let reach = hawser.tanker_point_m[0] + hawser.unstretched_length_m - hawser.buoy_point_m[0];
     [-reach * c, -reach * s, 0.0, 0.0, 0.0, psi]
+}
+
+/// The DOFs whose database added mass and damping are round-off against
+/// the body's inertia (below 1e-9 of M_ii; B_ii at 1 rad/s): a body of
+/// revolution radiates no yaw. Their rebuild from K(t) compares round-off
+/// with round-off (the buoy's A(yaw, yaw) "error" of 8.5 % was that), so it
+/// is not checked.
+fn negligible_dofs(db: &HydroDb) -> Vec<&'static str> {
+    let peak = |m: &[[[f64; 6]; 6]], i: usize| m.iter().fold(0.0f64, |p, x| p.max(x[i][i].abs()));
+    (0..6)
+        .filter(|&i| {
+            let inertia = db.mass_matrix[i][i].abs();
+            peak(&db.added_mass, i).max(peak(&db.radiation_damping, i)) < 1e-9 * inertia
+        })
+        .map(|i| moorsim_hydro::hydro_db::DOF_NAMES[i])
+        .collect()
+}
+
+/// A body's reconstruction warnings, each naming the body, without the
+/// pairs of the `negligible` DOFs.
+fn body_warnings(body: &str, model: &CumminsModel, negligible: &[&str]) -> Vec<String> {
+    model
+        .reconstruction
+        .warnings()
+        .into_iter()
+        .filter(|w| {
+            !negligible
+                .iter()
+                .any(|n| w.contains(&format!("({n}, ")) || w.contains(&format!(", {n})")))
+        })
+        .map(|w| format!("{body}: {w}"))
+        .collect()
+}
+
+/// An angle wrapped to (−π, π], rad (exactly 0 for a whole turn).
+fn wrap_pi(a: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let w = a - TAU * ((a + PI) / TAU).ceil() + TAU;
+    if w.abs() < 1e-12 { 0.0 } else { w }
 }
 
 /// Run the two-body analysis of one load case into `dir`.
@@ -164,6 +259,7 @@ pub(super) fn run(
     steps: &Steps,
     db: &HydroDb,
 ) -> Result<Value> {
+    let buoy_db = buoy_database(case, lc, spec)?;
     let (mut tanker, tanker_at_g, eta0, mut names) = super::model(case, lc, spec, db)?;
     if tanker.memory == MemoryMethod::Direct {
         bail!(case.key_error(
@@ -179,7 +275,8 @@ pub(super) fn run(
         ],
         None => [0.0, 0.0],
     };
-    let (buoy, buoy_at_g, drag) = buoy(case, lc, spec, current_m_s)?;
+    let (buoy, buoy_at_g, drag) = buoy(case, lc, &buoy_db, current_m_s)?;
+    let buoy_skirt = skirt(case, lc, spec, &buoy, &drag.hull)?;
     let hawser = hawser(case, lc, &mut tanker, &mut names, buoy.cog_m[2])?;
     let tanker_eta0 = start(spec, &eta0, &tanker, &hawser);
     let model = TwoBodyModel {
@@ -187,6 +284,7 @@ pub(super) fn run(
         buoy,
         hawser: Some(hawser),
         buoy_drag: Some(drag),
+        buoy_skirt,
     };
     let seeds = seeds(case, lc, spec)?;
     let mut tanker_runs = Vec::new();
@@ -264,11 +362,13 @@ pub(super) fn run(
         .map(super::super::mooring::element_name)
         .collect();
     let legs = write_tensions(dir, &leg_names, &model.buoy, &buoy_runs, &seeds, &t)?;
-    let warnings = [
-        model.tanker.reconstruction.warnings(),
-        model.buoy.reconstruction.warnings(),
-    ]
-    .concat();
+    let negligible = negligible_dofs(&buoy_db);
+    let warnings: Vec<String> = body_warnings("tanker", &model.tanker, &[])
+        .into_iter()
+        .chain(body_warnings("buoy", &model.buoy, &negligible))
+        .collect();
+    let mut buoy_reconstruction = reconstruction(&model.buoy);
+    buoy_reconstruction["not_checked"] = json!(negligible);
     let initial_pose: Vec<f64> = tanker_eta0
         .iter()
         .enumerate()
@@ -286,7 +386,7 @@ pub(super) fn run(
         "centre_of_gravity_m": model.tanker.cog_m,
         "buoy_centre_of_gravity_m": model.buoy.cog_m,
         "reconstruction": reconstruction(&model.tanker),
-        "buoy_reconstruction": reconstruction(&model.buoy),
+        "buoy_reconstruction": buoy_reconstruction,
         "warnings": warnings,
         "initial_tanker_pose": initial_pose,
         "motions": motions(&tanker_runs),

@@ -73,4 +73,11 @@ pub struct CumminsSpec {
     /// With `[mooring.calm_buoy]`: the buoy's hydrodynamic database
     /// (moorsim-hydrodb JSON, path from the case file): the two-body model.
     pub buoy_hydrodb: Option<String>,
+    /// With `buoy_hydrodb`: the diameter of the buoy's skirt (a flat ring
+    /// at the keel from the hull's diameter out), m; its quadratic drag
+    /// damps the buoy's heave, roll and pitch (`cummins::SkirtDrag`).
+    pub buoy_skirt_diameter_m: Option<f64>,
+    /// The skirt's drag coefficient on the ring's area (default
+    /// `SkirtDrag::DEFAULT_DRAG_COEFFICIENT`, a flat plate's 2.0).
+    pub buoy_skirt_drag_coefficient: Option<f64>,
 }

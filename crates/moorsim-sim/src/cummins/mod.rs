@@ -37,7 +37,7 @@ pub use retardation::{HighFrequencyTail, ReconstructionCheck, Retardation, Retar
 pub use simulation::{InitialState, MooringUpdate, SimulationSettings, TimeDomainRecord, simulate};
 pub use state_space::{FitOptions, FitSource, FitWeighting, StateSpaceMemory};
 pub use two_body::{
-    BodyHawser, BuoyCurrentDrag, HawserLoad, TwoBodyModel, TwoBodyRecord, simulate_two_bodies,
+    BodyHawser, BuoyCurrentDrag, HawserLoad, SkirtDrag, TwoBodyModel, TwoBodyRecord, simulate_two_bodies,
 };
 pub use wave_loads::{DirectionalComponents, FirstOrderWaveLoads, directional_weights};
 

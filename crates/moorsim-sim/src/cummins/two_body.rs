@@ -29,6 +29,21 @@
 //!   ([`CalmBuoy::hull_force_n`], with its linear damping), horizontal, at
 //!   G_b. Its database carries the buoy's wave-frequency radiation and
 //!   excitation; its mean wave drift is not modelled.
+//! * **The buoy's skirt** ([`SkirtDrag`], optional): the quadratic drag of
+//!   the flat ring R_i ≤ r ≤ R_o at the keel normal to its plane,
+//!   dF_z = −½ ρ C_d |v_z| v_z dA at each point of the ring (Morison's drag
+//!   term on a plate, C_d of a flat plate normal to the flow: Hoerner 1965,
+//!   *Fluid-Dynamic Drag*, ch. 3, 1.98 for a 2-D plate; 2.0 by default),
+//!   v_z = ż + (ω × r)_z the point's vertical velocity from the buoy's heave
+//!   and roll/pitch rates (small angles: ω ≈ the Euler rates), integrated
+//!   over the ring (Gauss in r, uniform around), with its moments about G.
+//!   It damps the heave and the pitch/roll resonances (7–8 s for the 16 m
+//!   buoy, inside the sea's band) that the hull's radiation damps little.
+//!   Left out: the wave's own vertical particle velocity at the skirt (the
+//!   drag is on the buoy's absolute velocity: where the buoy follows the
+//!   wave, as in heave below its resonance, it overstates the damping), and
+//!   the skirt's added mass and its wave excitation (the database is of the
+//!   hull without the skirt).
 //! * The tanker carries its current, wind, drift and drift-damping loads as
 //!   in the one-body model (the fields of its [`CumminsModel`]).
 //!
@@ -112,6 +127,81 @@ pub struct BuoyCurrentDrag {
     pub current_m_s: [f64; 2],
 }
 
+/// The buoy skirt's viscous drag (module documentation).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SkirtDrag {
+    /// Inner radius R_i (the hull's), m.
+    pub inner_radius_m: f64,
+    /// Outer radius R_o (the skirt's edge), m.
+    pub outer_radius_m: f64,
+    /// Height of the skirt's plane above the buoy's G, body axes, m
+    /// (negative: below G).
+    pub z_from_g_m: f64,
+    /// Drag coefficient on the ring's area.
+    pub drag_coefficient: f64,
+    /// Water density, kg/m³.
+    pub rho_kg_m3: f64,
+}
+
+impl SkirtDrag {
+    /// C_d of a flat plate normal to the flow (Hoerner 1965, ch. 3: 1.98
+    /// for a 2-D plate).
+    pub const DEFAULT_DRAG_COEFFICIENT: f64 = 2.0;
+    /// Points around the ring.
+    const AROUND: usize = 36;
+
+    /// Check the geometry and the coefficients.
+    pub fn validate(&self) -> Result<()> {
+        use moorsim_core::error::{require_non_negative, require_positive};
+        require_positive("skirt inner_radius_m", self.inner_radius_m)?;
+        require_non_negative("skirt drag_coefficient", self.drag_coefficient)?;
+        require_positive("skirt rho_kg_m3", self.rho_kg_m3)?;
+        if !(self.outer_radius_m > self.inner_radius_m) || !self.z_from_g_m.is_finite() {
+            return Err(Error::invalid(
+                "skirt outer_radius_m",
+                format!(
+                    "the skirt's outer radius must exceed the hull's ({} m) and its height be finite: got {} m at z {} m",
+                    self.inner_radius_m, self.outer_radius_m, self.z_from_g_m
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The wrench on the buoy (earth axes, about G) at its state η, η̇.
+    pub fn wrench(&self, eta: &[f64], eta_dot: &[f64]) -> [f64; 6] {
+        // 3-point Gauss–Legendre in r on [R_i, R_o] (weight r dr).
+        const GAUSS: [(f64, f64); 3] = [
+            (-0.774_596_669_241_483_4, 5.0 / 9.0),
+            (0.0, 8.0 / 9.0),
+            (0.774_596_669_241_483_4, 5.0 / 9.0),
+        ];
+        let pose = CumminsModel::pose(eta);
+        let omega = [eta_dot[3], eta_dot[4], eta_dot[5]];
+        let (mid, half) = (
+            0.5 * (self.outer_radius_m + self.inner_radius_m),
+            0.5 * (self.outer_radius_m - self.inner_radius_m),
+        );
+        let dphi = std::f64::consts::TAU / Self::AROUND as f64;
+        let mut w = [0.0; 6];
+        for (x, wg) in GAUSS {
+            let r = mid + half * x;
+            let da = wg * half * r * dphi;
+            for k in 0..Self::AROUND {
+                let (s, c) = (k as f64 * dphi).sin_cos();
+                let arm = pose.arm([r * c, r * s, self.z_from_g_m]);
+                let vz = eta_dot[2] + omega[0] * arm[1] - omega[1] * arm[0];
+                let fz = -0.5 * self.rho_kg_m3 * self.drag_coefficient * da * vz.abs() * vz;
+                let p = point_wrench([0.0, 0.0, fz], arm);
+                for i in 0..6 {
+                    w[i] += p[i];
+                }
+            }
+        }
+        w
+    }
+}
+
 /// The tanker, the buoy and what couples them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TwoBodyModel {
@@ -123,6 +213,8 @@ pub struct TwoBodyModel {
     pub hawser: Option<BodyHawser>,
     /// The buoy hull's drag in current.
     pub buoy_drag: Option<BuoyCurrentDrag>,
+    /// The buoy skirt's drag in heave, roll and pitch.
+    pub buoy_skirt: Option<SkirtDrag>,
 }
 
 /// The record of both bodies.
@@ -171,6 +263,12 @@ impl TwoBodyModel {
                 .hull_force_n(d.current_m_s, [y_b[ETA_DOT], y_b[ETA_DOT + 1]]);
             wb[0] += f[0];
             wb[1] += f[1];
+        }
+        if let Some(skirt) = &self.buoy_skirt {
+            let f = skirt.wrench(eta_b, &y_b[ETA_DOT..ETA_DOT + 6]);
+            for i in 0..6 {
+                wb[i] += f[i];
+            }
         }
         (
             earth_to_heading(&wt, eta_t[5]),
@@ -272,6 +370,9 @@ pub fn simulate_two_bodies(
     }
     if let Some(h) = &model.hawser {
         moorsim_core::error::require_positive("hawser unstretched_length_m", h.unstretched_length_m)?;
+    }
+    if let Some(skirt) = &model.buoy_skirt {
+        skirt.validate()?;
     }
     let h = settings.dt_s;
     let n_steps = (settings.duration_s / h).round() as usize;

@@ -14,7 +14,7 @@ fn collect(dir: &Path, root: &Path, out: &mut Vec<(String, PathBuf)>) {
             collect(&path, root, out);
         } else if matches!(
             path.extension().and_then(|e| e.to_str()),
-            Some("toml" | "csv" | "gdf" | "dat" | "stl" | "txt")
+            Some("toml" | "csv" | "gdf" | "dat" | "stl" | "txt" | "json")
         ) {
             let relative = path
                 .strip_prefix(root)

@@ -583,3 +583,44 @@ fn mean_hawser_tension_and_buoy_offset_match_the_3dof_calm_equilibrium() {
     assert!(doff.abs() < 0.01);
     assert!((bm[2] / dz - 1.0).abs() < 0.01);
 }
+
+/// The skirt's drag (`SkirtDrag`, the 22 m skirt of calm-buoy-6dof on the
+/// 16 m hull, 3.5 m below G) against its closed forms for a level buoy:
+/// heave alone, F_z = −½ ρ C_d π(R_o² − R_i²) |ż| ż (the 3-point Gauss rule
+/// in r is exact for r dr, the sum around exact for a constant: round-off,
+/// 1e-12); pitch alone, v_z = −θ̇ x on the ring, M_y = −½ ρ C_d |θ̇| θ̇
+/// ∫|x|³ dA = −½ ρ C_d |θ̇| θ̇ (8/3)(R_o⁵ − R_i⁵)/5 (Gauss exact for r⁴;
+/// the 36-point sum of |cos φ|³ is 1.17e-5 above 8/3: tolerance 2e-5), with
+/// the horizontal force r × F's partner zero, and no heave force.
+#[test]
+fn skirt_drag_matches_its_closed_forms() {
+    let skirt = moorsim_sim::cummins::SkirtDrag {
+        inner_radius_m: 8.0,
+        outer_radius_m: 11.0,
+        z_from_g_m: -3.5,
+        drag_coefficient: 2.0,
+        rho_kg_m3: 1025.0,
+    };
+    skirt.validate().expect("valid skirt");
+    let k = 0.5 * 1025.0 * 2.0;
+    let heave = skirt.wrench(&[0.0; 6], &[0.0, 0.0, 0.4, 0.0, 0.0, 0.0]);
+    let f_ref = -k * PI * (11.0f64.powi(2) - 8.0f64.powi(2)) * 0.4 * 0.4;
+    assert!((heave[2] / f_ref - 1.0).abs() < 1e-12, "{} vs {f_ref}", heave[2]);
+    assert!(heave[3].abs() + heave[4].abs() < 1e-9 * f_ref.abs());
+    let rate = -0.05;
+    let pitch = skirt.wrench(&[0.0; 6], &[0.0, 0.0, 0.0, 0.0, rate, 0.0]);
+    let m_ref = -k * f64::abs(rate) * rate * (8.0 / 3.0) * (11.0f64.powi(5) - 8.0f64.powi(5)) / 5.0;
+    println!(
+        "skirt: heave {:.6e} N (closed form {f_ref:.6e}), pitch {:.6e} N·m (closed form {m_ref:.6e}, {:+.2e})",
+        heave[2],
+        pitch[4],
+        pitch[4] / m_ref - 1.0
+    );
+    assert!((pitch[4] / m_ref - 1.0).abs() < 2e-5);
+    assert!(pitch[2].abs() < 1e-9 * k && pitch[3].abs() < 1e-9 * m_ref.abs());
+    let bad = moorsim_sim::cummins::SkirtDrag {
+        outer_radius_m: 7.0,
+        ..skirt
+    };
+    assert!(bad.validate().is_err());
+}

@@ -249,7 +249,10 @@ fn mpm_of_a_gaussian_process_equals_the_theory() {
         100.0 * (mu / clumped - 1.0),
         300.0 * se / clumped
     );
-    assert!((mu - clumped).abs() < 3.0 * se, "Gumbel location {mu} against {clumped}");
+    assert!(
+        (mu - clumped).abs() < 3.0 * se,
+        "Gumbel location {mu} against {clumped}"
+    );
 }
 
 /// The rotating-phasor stage loads of one step equal the per-stage

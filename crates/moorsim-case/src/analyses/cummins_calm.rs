@@ -268,6 +268,13 @@ pub(super) fn run(
             "the two-body CALM model integrates the state-space memory: remove memory = \"direct\""
         ));
     }
+    if spec.slow_loads.is_some() || spec.wave_frequency_mooring.is_some() {
+        bail!(case.key_error(
+            lc,
+            &key("slow_loads"),
+            "the two-body CALM model (buoy_hydrodb) puts the slow loads on the total motion only: remove slow_loads and wave_frequency_mooring"
+        ));
+    }
     let current_m_s = match &tanker.current {
         Some(c) => [
             c.speed_m_s * c.direction_rad.cos(),
@@ -299,7 +306,10 @@ pub(super) fn run(
                 body.waves = Some(w);
             }
             if spec.regular_wave.is_none() && spec.slow_drift.unwrap_or(true) {
-                m.tanker.drift = Some(slow_drift(case, lc, db, &s, &tanker_eta0)?);
+                let constant = spec
+                    .surge_drift_damping_n_s_m
+                    .map(|_| key("surge_drift_damping_n_s_m"));
+                m.tanker.drift = Some(slow_drift(case, lc, db, &s, &tanker_eta0, constant.as_deref())?);
             }
         }
         let settings = SimulationSettings {

@@ -474,24 +474,7 @@ impl HMatrix {
                 if !b.admissible {
                     return dense(&mut e);
                 }
-                let mut e2 = vec![ZERO; q];
-                let row = |ii: usize, out: &mut [C]| {
-                    for (jj, &j) in ci.iter().enumerate() {
-                        entry(ri[ii], j, &mut e);
-                        for (p, v) in e.iter().enumerate() {
-                            out[p * k + jj] = *v;
-                        }
-                    }
-                };
-                let col = |jj: usize, out: &mut [C]| {
-                    for (ii, &i) in ri.iter().enumerate() {
-                        entry(i, ci[jj], &mut e2);
-                        for (p, v) in e2.iter().enumerate() {
-                            out[p * m + ii] = *v;
-                        }
-                    }
-                };
-                match aca(m, k, q, row, col, tolerance, m * k / (m + k)) {
+                match aca_block(ri, ci, q, &entry, tolerance) {
                     Some(lr) => Block::LowRank {
                         rows: b.rows,
                         cols: b.cols,
@@ -835,6 +818,37 @@ impl HMatrix {
     }
 }
 
+/// [`aca`] of the block `ri` × `ci` (original indices) of the q stacked
+/// kernels written by `entry(i, j, out)`, with the rank beyond which the
+/// block is cheaper stored densely (m k / (m + k)).
+fn aca_block(
+    ri: &[usize],
+    ci: &[usize],
+    q: usize,
+    entry: &impl Fn(usize, usize, &mut [C]),
+    tolerance: f64,
+) -> Option<LowRank> {
+    let (m, k) = (ri.len(), ci.len());
+    let (mut e1, mut e2) = (vec![ZERO; q], vec![ZERO; q]);
+    let row = |ii: usize, out: &mut [C]| {
+        for (jj, &j) in ci.iter().enumerate() {
+            entry(ri[ii], j, &mut e1);
+            for (p, v) in e1.iter().enumerate() {
+                out[p * k + jj] = *v;
+            }
+        }
+    };
+    let col = |jj: usize, out: &mut [C]| {
+        for (ii, &i) in ri.iter().enumerate() {
+            entry(i, ci[jj], &mut e2);
+            for (p, v) in e2.iter().enumerate() {
+                out[p * m + ii] = *v;
+            }
+        }
+    };
+    aca(m, k, q, row, col, tolerance, m * k / (m + k))
+}
+
 /// The products yₚ = Aₚ x of `q` rectangular matrices (rows: the points of
 /// `rows`, columns: the points of `cols`, entries (i, j) in original indices
 /// written by `entry(i, j, out)` to out[p], p < q) with `x` (columns × nrhs,
@@ -879,25 +893,7 @@ pub fn compressed_product(
                 matmul(y.as_mut(), Accum::Replace, a.as_ref(), xs.as_ref(), one, seq);
             };
             let low_rank = if b.admissible {
-                let mut e1 = vec![ZERO; q];
-                let mut e2 = vec![ZERO; q];
-                let row = |ii: usize, out: &mut [C]| {
-                    for (jj, &j) in ci.iter().enumerate() {
-                        entry(ri[ii], j, &mut e1);
-                        for (p, v) in e1.iter().enumerate() {
-                            out[p * k + jj] = *v;
-                        }
-                    }
-                };
-                let col = |jj: usize, out: &mut [C]| {
-                    for (ii, &i) in ri.iter().enumerate() {
-                        entry(i, ci[jj], &mut e2);
-                        for (p, v) in e2.iter().enumerate() {
-                            out[p * m + ii] = *v;
-                        }
-                    }
-                };
-                aca(m, k, q, row, col, tolerance, m * k / (m + k))
+                aca_block(ri, ci, q, &entry, tolerance)
             } else {
                 None
             };

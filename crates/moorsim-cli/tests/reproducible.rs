@@ -19,7 +19,7 @@ const TANKER_MESH: (&str, &str) = (
     "panels_along = 36, panels_girth = 8",
     "panels_along = 12, panels_girth = 4",
 );
-const REDUCED: [(&str, &[(&str, &str)]); 4] = [
+const REDUCED: [(&str, &[(&str, &str)]); 5] = [
     (
         "bem-box-barge-drift",
         &[
@@ -47,6 +47,13 @@ const REDUCED: [(&str, &[(&str, &str)]); 4] = [
     (
         "turret-fpso-6dof",
         &[TANKER_MESH, ("duration_s = 10800.0", "duration_s = 1800.0")],
+    ),
+    (
+        "calm-buoy-6dof",
+        &[
+            ("duration_s = 1800.0", "duration_s = 900.0"),
+            ("transient_s = 600.0", "transient_s = 300.0"),
+        ],
     ),
 ];
 

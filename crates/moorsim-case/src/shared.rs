@@ -600,6 +600,8 @@ mod tests {
         for (k, v) in [
             ("environment.water_depth_m", toml::Value::Float(20.0)),
             ("body.mesh.panels_around", toml::Value::Integer(12)),
+            // reaches the solver settings (dense matrices at every size)
+            ("analysis.bem.compression", toml::Value::Boolean(false)),
         ] {
             assert_ne!(SharedDatabases::keys_of(&with(&case, k, v)).unwrap(), keys, "{k}");
         }

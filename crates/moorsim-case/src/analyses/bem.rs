@@ -245,6 +245,10 @@ fn prepare(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Result<Prepared> {
         },
         velocities: near,
         formulation: formulation(case, lc, spec, near || damping_speed.is_some())?,
+        compression: match spec.compression {
+            Some(false) => None,
+            Some(true) | None => SolverSettings::default().compression,
+        },
         ..SolverSettings::default()
     };
     let aspec = AnalysisSpec {

@@ -93,4 +93,9 @@ pub struct BemSpec {
     /// tf·s/m³ between ±0.5 and ±0.2 m/s (docs/validation/bem.md): compare
     /// two steps.
     pub drift_damping_speed_m_s: Option<f64>,
+    /// H-matrix compression of the far interactions (default true: the
+    /// library's rule, compressed from
+    /// `moorsim_bem::solver::DEFAULT_COMPRESSION_MIN_UNKNOWNS` elements per
+    /// parity, dense below); false: the dense matrices at every size.
+    pub compression: Option<bool>,
 }

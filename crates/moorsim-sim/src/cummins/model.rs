@@ -772,6 +772,24 @@ impl CumminsModel {
         }
     }
 
+    /// x_WF alone (heading frame of ψ_LF) at t for the low-frequency pose
+    /// `eta_lf`: what the pose needs, without ẋ_WF's sum.
+    pub(crate) fn wave_frequency_displacement_at(&self, t_s: f64, eta_lf: &[f64]) -> [f64; 6] {
+        self.wave_frequency
+            .as_ref()
+            .map_or([0.0; 6], |w| w.motion.force(t_s, eta_lf[0], eta_lf[1], eta_lf[5]))
+    }
+
+    /// The total pose η = x_LF + x_WF: x_WF's surge and sway (heading frame
+    /// of ψ_LF) turned into earth axes, the rest added.
+    pub(crate) fn compose_pose(eta: &[f64], xi: &[f64]) -> [f64; 6] {
+        let (s, c) = eta[5].sin_cos();
+        let mut e: [f64; 6] = std::array::from_fn(|k| eta[k] + xi[k]);
+        e[0] = eta[0] + (c * xi[0] - s * xi[1]);
+        e[1] = eta[1] + (s * xi[0] + c * xi[1]);
+        e
+    }
+
     /// A heading-frame wrench at the pose of heading `from_psi` in the
     /// heading frame of `to_psi`.
     pub(crate) fn turn_heading_frame(w: &[f64; 6], from_psi: f64, to_psi: f64) -> [f64; 6] {
@@ -788,10 +806,8 @@ impl CumminsModel {
     ) -> ([f64; 6], [f64; 6]) {
         let (s, c) = eta[5].sin_cos();
         let r = eta_dot[5];
-        let mut e: [f64; 6] = std::array::from_fn(|k| eta[k] + xi[k]);
+        let e = Self::compose_pose(eta, xi);
         let mut ed: [f64; 6] = std::array::from_fn(|k| eta_dot[k] + xi_dot[k]);
-        e[0] = eta[0] + (c * xi[0] - s * xi[1]);
-        e[1] = eta[1] + (s * xi[0] + c * xi[1]);
         ed[0] = eta_dot[0] + (c * xi_dot[0] - s * xi_dot[1] - r * (s * xi[0] + c * xi[1]));
         ed[1] = eta_dot[1] + (s * xi_dot[0] + c * xi_dot[1] + r * (c * xi[0] - s * xi[1]));
         (e, ed)

@@ -155,9 +155,8 @@ fn decomposition(model: &CumminsModel) -> Option<bool> {
 
 /// The total pose x_LF + x_WF(t) of the decomposition at the state y.
 fn total_pose(model: &CumminsModel, t: f64, y: &[f64]) -> [f64; 6] {
-    let (eta, eta_dot) = (&y[ETA..ETA + 6], &y[ETA_DOT..ETA_DOT + 6]);
-    let (xi, xi_dot) = model.wave_frequency_at(t, eta);
-    CumminsModel::compose_motion((eta, eta_dot), (&xi, &xi_dot)).0
+    let eta = &y[ETA..ETA + 6];
+    CumminsModel::compose_pose(eta, &model.wave_frequency_displacement_at(t, eta))
 }
 
 /// Velocity history and K table for the direct convolution.

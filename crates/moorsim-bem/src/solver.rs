@@ -1608,6 +1608,56 @@ pub fn field_at_points(
         .collect()
 }
 
+/// [`field_at_points`] with the operator (points × full elements, the same
+/// entries: potential and gradient) applied block by block, the far blocks by
+/// ACA at `c.field_tolerance` ([`crate::hmatrix::compressed_product`]; a
+/// cluster tree on the points and one on the element centroids, admissibility
+/// `c.eta`), the near blocks dense, without being stored: for the field of
+/// known densities at many points (the double-body flow's free-surface sheet,
+/// [`crate::forward_speed::free_surface_forcing`]). The dense sum if a tree
+/// cannot be built (a point not finite, leaf size 0). `[problem][point]`.
+pub(crate) fn field_at_points_compressed(
+    body: &BemBody,
+    fs: FreeSurface,
+    settings: &SolverSettings,
+    points_m: &[[f64; 3]],
+    sigma: &[Vec<C>],
+    c: &Compression,
+) -> Vec<Vec<(C, [C; 3])>> {
+    let centroids: Vec<[f64; 3]> = body.elements.iter().map(|e| e.flat.centroid).collect();
+    let (Ok(rows), Ok(cols)) = (
+        crate::hmatrix::ClusterTree::new(points_m, c.leaf_size),
+        crate::hmatrix::ClusterTree::new(&centroids, c.leaf_size),
+    ) else {
+        return field_at_points(body, fs, settings, points_m, sigma);
+    };
+    let gauss: Vec<[([f64; 3], f64); 4]> = body.elements.iter().map(|e| gauss_points_2x2(&e.flat)).collect();
+    let table = finite_depth_table(fs, vertices(body).chain(points_m));
+    let table = table.as_ref();
+    let entry = |i: usize, j: usize, out: &mut [C]| {
+        let kv = kernel(
+            points_m[i],
+            false,
+            &body.elements[j].flat,
+            &gauss[j],
+            fs,
+            table,
+            settings,
+        );
+        out[0] = kv.wave + kv.rankine;
+        out[1..].copy_from_slice(&kv.grad_field);
+    };
+    let x = Mat::<C>::from_fn(body.elements.len(), sigma.len(), |j, k| sigma[k][j]);
+    let v = crate::hmatrix::compressed_product(&rows, &cols, c.eta, c.field_tolerance, 4, entry, None, &x);
+    (0..sigma.len())
+        .map(|k| {
+            (0..points_m.len())
+                .map(|i| (v[0][(i, k)], [v[1][(i, k)], v[2][(i, k)], v[3][(i, k)]]))
+                .collect()
+        })
+        .collect()
+}
+
 /// The compression settings the assembly of `body` uses ([`SolverSettings::compression`]:
 /// source formulation, at least `min_unknowns` and the GMRES threshold of
 /// elements per parity), None for the dense path.

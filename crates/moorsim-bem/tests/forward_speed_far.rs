@@ -395,6 +395,16 @@ fn double_body_flow_cost_study() {
     println!("panels {}", flow.sigma.len());
 }
 
+/// The default free-surface mesh, or with `DD18S_ANGULAR=off` dd17l's
+/// (every ring's arc at most max(ring width, waterline segment)); for A/B
+/// runs of the studies (dd18s).
+fn dd18s_mesh() -> moorsim_bem::forward_speed::FreeSurfaceMesh {
+    moorsim_bem::forward_speed::FreeSurfaceMesh {
+        angular_step_by_waterline: std::env::var("DD18S_ANGULAR").as_deref() != Ok("off"),
+        ..Default::default()
+    }
+}
+
 /// Cost study: one uniform-stream O(τ) solve of the same tanker at ω = 0.69
 /// rad/s, head seas, U = 0.5 m/s, with the default or the double-body basis
 /// (`DD17I_BASIS=double-body`).
@@ -407,16 +417,14 @@ fn low_speed_solve_cost_study() {
             s.settings.low_speed_basis_flow = moorsim_bem::forward_speed::BasisFlow::DoubleBodyHullTerms;
         }
         Ok("double-body-free-surface") => {
-            s.settings.low_speed_basis_flow = moorsim_bem::forward_speed::BasisFlow::DoubleBody(
-                moorsim_bem::forward_speed::FreeSurfaceMesh::default(),
-            );
+            s.settings.low_speed_basis_flow = moorsim_bem::forward_speed::BasisFlow::DoubleBody(dd18s_mesh());
         }
         _ => {}
     }
     let cylinder = std::env::var("DD17J_CASE").as_deref() == Ok("cylinder");
     let (omega, speed) = if cylinder { (G.sqrt(), 0.05) } else { (0.69, 0.5) };
     let low = moorsim_bem::forward_speed::solve_low_speed(&b, &s, omega, 180.0, speed).expect("solve");
-    println!("a11 {}", low.added_mass[0][0]);
+    println!("a11 {} b11 {}", low.added_mass[0][0], low.damping[0][0]);
 }
 
 /// Cost study: the zero-speed frequency of the same tanker (0.69 rad/s, head
@@ -447,18 +455,18 @@ fn thesis_tanker_double_body_hull_terms_study() {
     use moorsim_bem::forward_speed::BasisFlow;
     let (b, s, _) = crate::forward_speed::tanker_case(36, 8);
     let tf = 9806.65;
-    for w in [0.69, 0.785, 0.88, 0.974] {
+    for w in dd17j_env("DD18S_OMEGA", "0.69,0.785,0.88,0.974") {
         let mut line = format!("tanker ω {w}:");
         let rf = dd17j_env("DD17J_RF", "4")[0];
         let full = BasisFlow::DoubleBody(moorsim_bem::forward_speed::FreeSurfaceMesh {
             outer_radius_over_waterline: rf,
-            ..Default::default()
+            ..dd18s_mesh()
         });
         for basis in [BasisFlow::Uniform, BasisFlow::DoubleBodyHullTerms, full] {
             let mut sb = s.clone();
             sb.settings.low_speed_basis_flow = basis;
             let d = wave_drift_damping(&b, &sb, w, 180.0, 0.5).expect("B1");
-            line += &format!(" {basis:?} B1 {:.3} tf·s/m³;", d.b1[0] / tf);
+            line += &format!(" {basis:?} B1 {:.5} tf·s/m³;", d.b1[0] / tf);
         }
         println!("{line}");
     }

@@ -113,6 +113,17 @@ fn pair_field(p: &FlatPanel, x: [f64; 3], near: f64, own: bool, hessian: bool) -
     (g, h)
 }
 
+/// φ̄_x, φ̄_y and φ̄_zz of panel `p` and its wall image per unit density
+/// (without the −1/4π) at a point `x` on z = 0: there the image point is x
+/// itself, so ∇Φ(x) + M∇Φ(Mx) = (2Φ_x, 2Φ_y, 0) and the zz entry of
+/// H(x) + M H(Mx) M is 2Φ_zz, from one panel evaluation ([`pair_field`]
+/// makes two). For the free-surface forcing's sheet
+/// ([`super::free_surface_forcing`]).
+pub(crate) fn pair_field_on_free_surface(p: &FlatPanel, x: [f64; 3], near: f64) -> [f64; 3] {
+    let (g, h) = panel_field(p, [x[0], x[1], 0.0], near, false, true);
+    [2.0 * g[0], 2.0 * g[1], 2.0 * h[2][2]]
+}
+
 /// The double-body flow of `body` (no lid) per unit speed: one dense real
 /// solve over the stored panels (module docs). By the body's symmetry planes
 /// the flow is odd in x and even in y (the stream −x̂ is), so

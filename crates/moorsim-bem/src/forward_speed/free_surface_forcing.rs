@@ -38,10 +38,13 @@ use rayon::prelude::*;
 
 use moorsim_core::{Error, Result};
 
-use super::double_body::DoubleBodyFlow;
+use super::double_body::{DoubleBodyFlow, pair_field_on_free_surface};
 use crate::body::{BemBody, BemPanel};
+use crate::hmatrix::{ClusterTree, compressed_product};
 use crate::rankine::FlatPanel;
-use crate::solver::{FreeSurface, SolverSettings, field_at_points, incident_deep};
+use crate::solver::{
+    FreeSurface, SolverSettings, field_at_points, field_at_points_compressed, incident_deep,
+};
 
 /// The free-surface mesh of the forcing: polar about the waterline's centre,
 /// from the waterline to the circle R_F, rings graded from the waterline.
@@ -57,6 +60,17 @@ pub struct FreeSurfaceMesh {
     pub first_ring_over_segment: f64,
     /// Ratio of successive ring widths (≥ 1).
     pub growth: f64,
+    /// The panels' arc on a ring at distance d = r − r_wl beyond the largest
+    /// waterline radius r_wl also allowed up to h·d/r_wl (h =
+    /// λ_e/`panels_per_wavelength`): far from the hull the zero-order waves,
+    /// G₀ to a hull point and the steady dipole field vary round the circle
+    /// by the phase K x_h·r̂ of a hull point x_h (|x_h| ≤ r_wl), which an
+    /// angular step h/r_wl resolves as the rings' width h does radially, and
+    /// by the geometry of a hull at distance ≥ d, which an arc ≤ (h/r_wl)·d
+    /// resolves finely; so the count round stops growing with r
+    /// (docs/theory/bem.md §7; dd18s). Off: every ring's arc at most
+    /// max(ring width, mean waterline segment) (dd17l).
+    pub angular_step_by_waterline: bool,
 }
 
 impl Default for FreeSurfaceMesh {
@@ -66,6 +80,7 @@ impl Default for FreeSurfaceMesh {
             panels_per_wavelength: 8.0,
             first_ring_over_segment: 0.5,
             growth: 1.25,
+            angular_step_by_waterline: false,
         }
     }
 }
@@ -122,7 +137,25 @@ impl FreeSurfaceForcing {
         settings: &SolverSettings,
         points: &[[f64; 3]],
     ) -> Vec<Vec<(C, [C; 3])>> {
-        field_at_points(&self.sheet, fs, settings, points, &self.density)
+        sheet_field(&self.sheet, fs, settings, points, &self.density)
+    }
+}
+
+/// The field of the sources `sigma` on `body` at `points` ([`field_at_points`]),
+/// by the compressed product at the solver's field tolerance when
+/// `settings.compression` is set (whatever the body's size: the sheet's two
+/// directions are (sheet panels) × (hull panels) kernel evaluations dense,
+/// docs/performance.md), otherwise dense.
+fn sheet_field(
+    body: &BemBody,
+    fs: FreeSurface,
+    settings: &SolverSettings,
+    points: &[[f64; 3]],
+    sigma: &[Vec<C>],
+) -> Vec<Vec<(C, [C; 3])>> {
+    match &settings.compression {
+        Some(c) => field_at_points_compressed(body, fs, settings, points, sigma, c),
+        None => field_at_points(body, fs, settings, points, sigma),
     }
 }
 
@@ -143,10 +176,8 @@ pub(crate) fn free_surface_forcing(
     mesh.check()?;
     let sheet = sheet_panels(body, mesh, k_e)?;
     let points: Vec<[f64; 3]> = sheet.elements.iter().map(|e| e.flat.centroid).collect();
-    let phi0 = field_at_points(body, fs, settings, &points, sigma0);
-    let near = settings.near_field_ratio;
-    let steady: Vec<([f64; 3], [[f64; 3]; 3])> =
-        points.par_iter().map(|&x| flow.field_at(body, x, near)).collect();
+    let phi0 = sheet_field(body, fs, settings, &points, sigma0);
+    let steady = steady_field_on_sheet(body, flow, settings, &points);
     let density = phi0
         .iter()
         .enumerate()
@@ -155,7 +186,7 @@ pub(crate) fn free_surface_forcing(
                 .iter()
                 .zip(&points)
                 .zip(&steady)
-                .map(|((&(phi, grad), &x), (gb, h))| {
+                .map(|((&(phi, grad), &x), &[bx, by, bzz])| {
                     let (phi, grad) = if p == 6 {
                         let (pi, gi) = incident_deep(
                             wave.omega_rad_s,
@@ -168,13 +199,59 @@ pub(crate) fn free_surface_forcing(
                     } else {
                         (phi, grad)
                     };
-                    let dot_h = grad[0] * gb[0] + grad[1] * gb[1];
-                    C::new(0.0, 2.0) * dot_h - C::new(0.0, h[2][2]) * phi
+                    let dot_h = grad[0] * bx + grad[1] * by;
+                    C::new(0.0, 2.0) * dot_h - C::new(0.0, bzz) * phi
                 })
                 .collect()
         })
         .collect();
     Ok(FreeSurfaceForcing { sheet, density })
+}
+
+/// φ̄_x, φ̄_y and φ̄_zz of the double-body flow at the sheet's centroids
+/// `points` (on z = 0), per unit speed. With `settings.compression` the
+/// operator (points × hull elements, [`pair_field_on_free_surface`] with the
+/// −1/4π) is applied by [`crate::hmatrix::compressed_product`] at the field
+/// tolerance (a real Rankine kernel: the far blocks have small ranks),
+/// otherwise dense ([`DoubleBodyFlow::field_at`]).
+fn steady_field_on_sheet(
+    body: &BemBody,
+    flow: &DoubleBodyFlow,
+    settings: &SolverSettings,
+    points: &[[f64; 3]],
+) -> Vec<[f64; 3]> {
+    let near = settings.near_field_ratio;
+    let dense = || -> Vec<[f64; 3]> {
+        points
+            .par_iter()
+            .map(|&x| {
+                let (g, h) = flow.field_at(body, x, near);
+                [g[0], g[1], h[2][2]]
+            })
+            .collect()
+    };
+    let Some(c) = &settings.compression else {
+        return dense();
+    };
+    let centroids: Vec<[f64; 3]> = body.elements.iter().map(|e| e.flat.centroid).collect();
+    let (Ok(rows), Ok(cols)) = (
+        ClusterTree::new(points, c.leaf_size),
+        ClusterTree::new(&centroids, c.leaf_size),
+    ) else {
+        return dense();
+    };
+    let f = -1.0 / (4.0 * std::f64::consts::PI);
+    let entry = |i: usize, j: usize, out: &mut [C]| {
+        let v = pair_field_on_free_surface(&body.elements[j].flat, points[i], near);
+        for (o, v) in out.iter_mut().zip(v) {
+            *o = C::new(f * v, 0.0);
+        }
+    };
+    let x = faer::Mat::<C>::from_fn(flow.sigma.len(), 1, |j, _| C::new(flow.sigma[j], 0.0));
+    let v = compressed_product(&rows, &cols, c.eta, c.field_tolerance, 3, entry, None, &x);
+    (0..points.len())
+        .map(|i| [v[0][(i, 0)].re, v[1][(i, 0)].re, v[2][(i, 0)].re])
+        .collect()
 }
 
 /// The waterline radius along the ray from `centre` at angle `theta`: the
@@ -307,15 +384,20 @@ fn sheet_panels(body: &BemBody, mesh: &FreeSurfaceMesh, k_e: f64) -> Result<BemB
     let scale = span / d[d.len() - 1];
     let radius = |r0: f64, dj: f64| r0 + dj * scale * (r_f - r0) / span;
     // per ring: the panels' arc (at the ring's largest outer radius) at most
-    // max(ring width, waterline segment), never finer than the waterline's
-    // edges nor than the outer circle's count (the panels need not conform)
+    // max(ring width, waterline segment[, h·d/r_wl]), never finer than the
+    // waterline's edges nor than the outer circle's count (the panels need
+    // not conform)
     let mut by_count: std::collections::BTreeMap<usize, Vec<f64>> = std::collections::BTreeMap::new();
     let mut elements = Vec::new();
     let mut expected = 0;
     for j in 0..d.len() - 1 {
         let width = (d[j + 1] - d[j]) * scale;
-        let arc = width.max(segment);
         let r_out = radius(r_wl_max, d[j + 1]);
+        let arc = if mesh.angular_step_by_waterline {
+            width.max(segment).max(h_max * (r_out - r_wl_max) / r_wl_max)
+        } else {
+            width.max(segment)
+        };
         let n = ((2.0 * std::f64::consts::PI * r_out / arc).ceil() as usize)
             .div_ceil(4)
             .saturating_mul(4)

@@ -27,7 +27,10 @@
 //! waterline to R_F ([`FreeSurfaceMesh`]): s at the panel centroids (the
 //! fields of the hull sources and of φ̄ there), the sheet's field by the
 //! solver's panel integrals of G₀ (the exact Rankine integrals near, as the
-//! lid panels'). The free-surface panels are field points only: no new
+//! lid panels'); the three operators (hull → sheet for φ₀ and for φ̄, sheet →
+//! points) applied to the known densities by compressed products at the
+//! field tolerance when the settings compress (dd18s; docs/performance.md).
+//! The free-surface panels are field points only: no new
 //! unknowns, the influence matrix of the hull is reused; the sheet enters the
 //! O(τ) right-hand side as −∂φ_F/∂n and the O(τ) potential as +φ_F. The
 //! integrand decays like r⁻⁴ (∇φ̄ ~ r⁻³, φ₀ and G₀ ~ r^{−1/2}), so the tail
@@ -80,7 +83,7 @@ impl Default for FreeSurfaceMesh {
             panels_per_wavelength: 8.0,
             first_ring_over_segment: 0.5,
             growth: 1.25,
-            angular_step_by_waterline: false,
+            angular_step_by_waterline: true,
         }
     }
 }
@@ -143,9 +146,10 @@ impl FreeSurfaceForcing {
 
 /// The field of the sources `sigma` on `body` at `points` ([`field_at_points`]),
 /// by the compressed product at the solver's field tolerance when
-/// `settings.compression` is set (whatever the body's size: the sheet's two
-/// directions are (sheet panels) × (hull panels) kernel evaluations dense,
-/// docs/performance.md), otherwise dense.
+/// `settings.compression` is set, whatever the sizes (the sheet's two
+/// directions are (sheet panels) × (hull panels) kernel evaluations dense; on
+/// the 768-panel cylinder, whose sheet has 960, compressed and dense took the
+/// same time within the spread, docs/performance.md), otherwise dense.
 fn sheet_field(
     body: &BemBody,
     fs: FreeSurface,

@@ -485,4 +485,69 @@ mod tests {
             .fold(0.0f64, f64::max);
         assert!((r_max - 8.0).abs() < 1e-9, "{r_max}");
     }
+
+    /// The largest |a − b| over the largest |b| of two fields, per component.
+    fn relative_difference(a: &[Vec<(C, [C; 3])>], b: &[Vec<(C, [C; 3])>]) -> [f64; 4] {
+        let comp = |v: &(C, [C; 3]), c: usize| if c == 0 { v.0 } else { v.1[c - 1] };
+        std::array::from_fn(|c| {
+            let pairs = a.iter().flatten().zip(b.iter().flatten());
+            let (d, m) = pairs.fold((0.0f64, 0.0f64), |(d, m), (x, y)| {
+                (d.max((comp(x, c) - comp(y, c)).norm()), m.max(comp(y, c).norm()))
+            });
+            d / m
+        })
+    }
+
+    /// The compressed sheet operators (hull → sheet for a wave-like density
+    /// and for the double-body flow, sheet → hull) against the dense sums of
+    /// the same entries, on the body of the test above at K = 1 with its
+    /// sheet (960 panels): each far block is ACA's to 1e-4 (the field
+    /// tolerance) in Frobenius norm, so the largest error is allowed 1e-3 of
+    /// the largest value; observed ≤ 2.0e-5 (hull → sheet), ≤ 1.4e-4 (sheet →
+    /// hull, ∂φ/∂y), ≤ 2.4e-5 (the steady field). A consistency check of the
+    /// compression, not of the model.
+    #[test]
+    fn the_compressed_sheet_fields_match_the_dense_sums() {
+        let half =
+            moorsim_mesh::generators::vertical_cylinder(1.0, 2.0, 32, 4, 8, false, true).expect("mesh");
+        let body = BemBody::new(&half, None).expect("body");
+        let sheet = sheet_panels(&body, &FreeSurfaceMesh::default(), 1.0).expect("sheet");
+        let on_sheet: Vec<[f64; 3]> = sheet.elements.iter().map(|e| e.flat.centroid).collect();
+        let on_hull: Vec<[f64; 3]> = body.elements.iter().map(|e| e.flat.centroid).collect();
+        let fs = FreeSurface::Deep {
+            omega_rad_s: 9.81f64.sqrt(),
+            wave_number_rad_m: 1.0,
+        };
+        let mut settings = SolverSettings::default();
+        let c = crate::solver::Compression {
+            min_unknowns: 0,
+            ..Default::default()
+        };
+        settings.compression = Some(c);
+        let density = |p: &[[f64; 3]]| -> Vec<Vec<C>> {
+            vec![p.iter().map(|x| C::from_polar(1.0 + 0.3 * x[1], x[0])).collect()]
+        };
+        let (sigma_hull, sigma_sheet) = (density(&on_hull), density(&on_sheet));
+        for (from, to, sigma) in [(&body, &on_sheet, &sigma_hull), (&sheet, &on_hull, &sigma_sheet)] {
+            let dense = field_at_points(from, fs, &settings, to, sigma);
+            let compressed = field_at_points_compressed(from, fs, &settings, to, sigma, &c);
+            let rel = relative_difference(&compressed, &dense);
+            println!("{} → {} points: φ, ∇φ {rel:?}", from.elements.len(), to.len());
+            assert!(rel.iter().all(|&r| r < 1e-3), "{rel:?}");
+        }
+        let flow =
+            super::super::double_body::double_body_flow(&body, settings.near_field_ratio).expect("flow");
+        let compressed = steady_field_on_sheet(&body, &flow, &settings, &on_sheet);
+        settings.compression = None;
+        let dense = steady_field_on_sheet(&body, &flow, &settings, &on_sheet);
+        for c in 0..3 {
+            let m = dense.iter().fold(0.0f64, |m, v| m.max(v[c].abs()));
+            let d = dense
+                .iter()
+                .zip(&compressed)
+                .fold(0.0f64, |d, (a, b)| d.max((a[c] - b[c]).abs()));
+            println!("steady field component {c}: {:.1e}", d / m);
+            assert!(d < 1e-3 * m, "component {c}: {d} of {m}");
+        }
+    }
 }

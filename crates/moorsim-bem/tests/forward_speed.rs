@@ -232,9 +232,10 @@ fn wigley_hull_timman_newman_double_body_study() {
 /// R_F = 8 r_wl): W·ν = 0 at the waterline, so the G₁ part's waterline integral
 /// (the residual of the uniform stream, 0.157 (A) and 0.265 (B) of the largest
 /// entry on this hull, of the hull terms alone 0.177 / 0.271) is cancelled by
-/// the free-surface forcing's. Observed residual max |m_kj + m_jk| 6.6e-3 (A),
-/// 7.3e-3 (B) of the largest entry (3.0e-3 / 4.5e-3 before the sheet's panels
-/// were set per ring, dd17l); over R_F = 2 / 4 / 8 r_wl (the study above)
+/// the free-surface forcing's. Observed residual max |m_kj + m_jk| 6.2e-3 (A),
+/// 6.2e-3 (B) of the largest entry (6.6e-3 / 7.3e-3 before the far rings'
+/// angular step and the compressed sheet, dd18s; 3.0e-3 / 4.5e-3 before the
+/// sheet's panels were set per ring, dd17l); over R_F = 2 / 4 / 8 r_wl (the study above)
 /// ≤ 1.6e-2 (A), 3.3e-2 (B): asserted < 5e-2, a factor 3–5 below the
 /// waterline integral it removes.
 #[test]

@@ -302,6 +302,107 @@ fn oblique_wigley_timman_newman_study() {
     }
 }
 
+/// The full Wigley mesh of the tests above (`along` × `girth` per half, no
+/// symmetry used) turned by `angle_deg` about z and moved by `offset_m`, free,
+/// with the double-body flow and its free-surface forcing (R_F, panels per
+/// wavelength): the O(τ) solve at kL ≈ 4, U = 0.3 m/s, head seas.
+fn turned_wigley_double_body(
+    (along, girth): (usize, usize),
+    angle_deg: f64,
+    offset_m: [f64; 2],
+    (rf, ppw): (f64, f64),
+) -> moorsim_bem::forward_speed::LowSpeedFrequency {
+    use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
+    let half = moorsim_mesh::generators::wigley(10.0, 1.0, 0.625, along, girth, true).expect("mesh");
+    let mut full = half.full();
+    let (sa, ca) = angle_deg.to_radians().sin_cos();
+    for v in &mut full.vertices {
+        *v = [
+            ca * v[0] - sa * v[1] + offset_m[0],
+            sa * v[0] + ca * v[1] + offset_m[1],
+            v[2],
+        ];
+    }
+    let b = BemBody::new(&full, None).expect("body");
+    let mut s = spec();
+    for i in 0..3 {
+        s.mass_matrix[i][i] = RHO * 10.0 * 0.625 * 4.0 / 9.0;
+    }
+    s.settings.low_speed_basis_flow = BasisFlow::DoubleBody(FreeSurfaceMesh {
+        outer_radius_over_waterline: rf,
+        panels_per_wavelength: ppw,
+        ..FreeSurfaceMesh::default()
+    });
+    solve_low_speed(&b, &s, (0.4 * G).sqrt(), 180.0, 0.3).expect("low speed")
+}
+
+/// Study (issue 17, dd18t): where the turned Wigley hull's Timman–Newman
+/// residual comes from ([`turned_wigley_double_body`]): `DD18T_ANGLE` degrees
+/// (default 30), `DD18T_OFFSET=x,y` (1.0,0.5 m), `DD18T_WMESH=along,girth`
+/// per half (24,6), `DD18T_RF` (8), `DD18T_PPW` (8); prints the residual and
+/// m_kj + m_jk beside m_kj per entry (of the largest entry of m). Run with
+/// `--ignored --exact … --nocapture`.
+#[test]
+#[ignore = "study: Timman–Newman trace on the turned Wigley hull, seconds"]
+fn oblique_wigley_timman_newman_trace_study() {
+    let env = |name: &str, default: &str| -> Vec<f64> {
+        std::env::var(name)
+            .unwrap_or_else(|_| default.to_string())
+            .split(',')
+            .map(|v| v.trim().parse().expect("number"))
+            .collect()
+    };
+    let (m, off) = (env("DD18T_WMESH", "24,6"), env("DD18T_OFFSET", "1.0,0.5"));
+    let low = turned_wigley_double_body(
+        (m[0] as usize, m[1] as usize),
+        env("DD18T_ANGLE", "30")[0],
+        [off[0], off[1]],
+        (env("DD18T_RF", "8")[0], env("DD18T_PPW", "8")[0]),
+    );
+    for (name, m) in [("dA/dU", low.added_mass_d_speed), ("dB/dU", low.damping_d_speed)] {
+        let big = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+        println!(
+            "oblique Wigley {name}: residual {:.4} of the largest entry {big:.4e}",
+            timman_newman_residual(&m) / big
+        );
+        for i in 0..6 {
+            let row: Vec<f64> = (0..6)
+                .map(|j| ((m[i][j] + m[j][i]) / big * 1e4).round() / 1e4)
+                .collect();
+            let own: Vec<f64> = (0..6).map(|j| (m[i][j] / big * 1e4).round() / 1e4).collect();
+            println!("  sum {row:?}   m {own:?}");
+        }
+    }
+}
+
+/// Timman–Newman on a body with no symmetry: the Wigley hull of
+/// [`turned_wigley_double_body`], 36 × 9 per half, turned by 30° and moved
+/// to (1.0, 0.5) m, default free-surface mesh. Ignored until the free-surface
+/// sheet's rays start on the waterline's principal axis (dd18t's patch to
+/// `free_surface_forcing.rs`, for its owner to merge): with the rays from the
+/// x axis a pointed end of a turned hull falls between two rays, the first
+/// ring chords it off and the residual jumps with the angle (24 × 6 at the
+/// origin: 0.0066 / 0.045 / 0.49 (A) at 0 / 1 / 2°, 0.86 at 10°); with the
+/// patch it is smooth in the angle and falls with the mesh, observed 0.038 (A)
+/// / 0.023 (B) here (0.086 / 0.073 at 24 × 6, 0.013 / 0.022 at 48 × 12; B
+/// stays at 0.02–0.03 up to 72 × 18, independent of R_F 4–16 and of 8–12
+/// panels per wavelength: not traced). Asserted < 5e-2: a factor 2 above the
+/// observed, 10–20 below the unpatched sheet's at 2–10°.
+#[test]
+#[ignore = "needs the sheet's rays on the waterline's principal axis (dd18t's patch for free_surface_forcing.rs)"]
+fn turned_wigley_timman_newman_holds_with_the_double_body_free_surface() {
+    let low = turned_wigley_double_body((36, 9), 30.0, [1.0, 0.5], (8.0, 8.0));
+    for (name, m) in [("dA/dU", low.added_mass_d_speed), ("dB/dU", low.damping_d_speed)] {
+        let big = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+        let tn = timman_newman_residual(&m);
+        assert!(
+            tn < 5e-2 * big,
+            "{name}: Timman–Newman residual {} of the largest entry",
+            tn / big
+        );
+    }
+}
+
 fn wigley_timman_newman(basis: moorsim_bem::forward_speed::BasisFlow) {
     let half = moorsim_mesh::generators::wigley(10.0, 1.0, 0.625, 24, 6, true).expect("mesh");
     let b = BemBody::new(&common::quarter(&half), None).expect("body");

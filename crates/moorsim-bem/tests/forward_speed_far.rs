@@ -556,3 +556,67 @@ fn double_body_far_and_near_b1_agree_on_the_fixed_cylinder() {
     assert!((rel - 1.0).abs() < 0.05, "near/far {rel}");
     assert!((to_aranha - 1.0).abs() < 0.10, "far/Aranha {to_aranha}");
 }
+
+/// Study (issue 17, dd18t): the thesis tanker's B₁ with the double-body flow
+/// (`BasisFlow::DoubleBody`) by the far field (momentum flux through the
+/// control cylinder of [`thesis_tanker_far_field_b1_report`]) and the near
+/// field, over the speed step, R_F, the free-surface panel size and the hull
+/// mesh. Environment (comma lists): `DD18T_W=0.69,0.88` (rad/s),
+/// `DD18T_U=0.2` (m/s), `DD18T_RF=4` (waterline radii), `DD18T_PPW=8`,
+/// `DD18T_MESH=36,8` (along, girth per half), `DD18T_CS=200,150,96,24`
+/// (R, D, n_θ, n_depth), `DD18T_FAR=1`, `DD18T_NEAR=1` (0 skips). Report, not
+/// tuned: Table 5.1 is 2.00 / 1.82 / 1.80 / 2.06 tf·s/m³ at 0.69 / 0.785 /
+/// 0.88 / 0.974 rad/s. Run with `--ignored --exact … --nocapture`.
+#[test]
+#[ignore = "study: double-body B₁ far and near on the tanker, minutes per line"]
+fn thesis_tanker_double_body_far_and_near_b1_study() {
+    use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
+    let mesh = dd17j_env("DD18T_MESH", "36,8");
+    let (b, s, _) = crate::forward_speed::tanker_case(mesh[0] as usize, mesh[1] as usize);
+    let c = dd17j_env("DD18T_CS", "200,150,96,24");
+    let cs = ControlSurface {
+        radius_m: c[0],
+        depth_m: c[1],
+        n_theta: c[2] as usize,
+        n_depth: c[3] as usize,
+    };
+    let (far_on, near_on) = (
+        dd17j_env("DD18T_FAR", "1")[0] > 0.0,
+        dd17j_env("DD18T_NEAR", "1")[0] > 0.0,
+    );
+    let tf = 9806.65;
+    for w in dd17j_env("DD18T_W", "0.69,0.88") {
+        for rf in dd17j_env("DD18T_RF", "4") {
+            for ppw in dd17j_env("DD18T_PPW", "8") {
+                let mut sb = s.clone();
+                sb.settings.low_speed_basis_flow = BasisFlow::DoubleBody(FreeSurfaceMesh {
+                    outer_radius_over_waterline: rf,
+                    panels_per_wavelength: ppw,
+                    ..FreeSurfaceMesh::default()
+                });
+                for u in dd17j_env("DD18T_U", "0.2") {
+                    let mut line = format!("tanker {mesh:?} ω {w} R_F {rf} ppw {ppw} U ±{u}:");
+                    if far_on {
+                        let f = wave_drift_damping_far(&b, &sb, w, 180.0, u, &cs).expect("far");
+                        line += &format!(
+                            " far F(−U) {:.4e} F(+U) {:.4e} B1 {:.3} tf·s/m³;",
+                            f.drift_minus[0],
+                            f.drift_plus[0],
+                            f.b1[0] / tf
+                        );
+                    }
+                    if near_on {
+                        let n = wave_drift_damping(&b, &sb, w, 180.0, u).expect("near");
+                        line += &format!(
+                            " near F(−U) {:.4e} F(+U) {:.4e} B1 {:.3} tf·s/m³;",
+                            n.drift_minus[0],
+                            n.drift_plus[0],
+                            n.b1[0] / tf
+                        );
+                    }
+                    println!("{line}");
+                }
+            }
+        }
+    }
+}

@@ -620,3 +620,41 @@ fn thesis_tanker_double_body_far_and_near_b1_study() {
         }
     }
 }
+
+/// Study (issue 17, dd18t): the thesis tanker's irregular frequencies. The
+/// O(τ) solve has no lid, and the interior Dirichlet problem of a box
+/// L × B × T = 310 × 47.17 × 18.9 m has its (m, 1) eigenfrequencies at
+/// ω² = gk coth kT, k = π√((m/L)² + (1/B)²): 0.879 / 0.888 / 0.902 / …
+/// rad/s for m = 1, 2, 3, …, 0.972 at m = 6 — Table 5.1's 0.88 and 0.974. At
+/// zero speed the same hull (36 × 8 per half, `DD18T_MESH`) without and with
+/// the default lid at `DD18T_W` (rad/s): the near- and far-field (Kochin)
+/// surge drift and B₁₁, B₃₃, B₅₅. Run with `--ignored --exact … --nocapture`.
+#[test]
+#[ignore = "study: the tanker's irregular frequencies at zero speed, a minute"]
+fn thesis_tanker_irregular_frequency_study() {
+    let mesh = dd17j_env("DD18T_MESH", "36,8");
+    let (along, girth) = (mesh[0] as usize, mesh[1] as usize);
+    let (plain, s, _) = crate::forward_speed::tanker_case(along, girth);
+    let csv = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/data/wichers-tanker-offsets.csv"
+    ))
+    .expect("body plan");
+    let table = moorsim_mesh::OffsetTable::from_csv(&csv, "tanker").expect("offsets");
+    let half = moorsim_mesh::generators::offsets_hull(&table, along, girth, true).expect("mesh");
+    let lid = moorsim_bem::lid::default_lid(&half, 310.0 / along as f64).expect("lid");
+    let lidded = BemBody::new(&half, Some(&lid)).expect("body with lid");
+    for w in dd17j_env("DD18T_W", "0.80,0.85,0.87,0.88,0.89,0.92,0.974") {
+        for (name, b) in [("no lid", &plain), ("lid", &lidded)] {
+            let r = moorsim_bem::solve_frequency(b, &s, w).expect("solve");
+            println!(
+                "tanker {mesh:?} ω {w} {name}: drift near {:.4e} far {:.4e} N/m², B11 {:.4e} B33 {:.4e} B55 {:.4e}",
+                r.drift_near_field.expect("near")[0][0],
+                r.drift_far_field.expect("far")[0][0],
+                r.damping[0][0],
+                r.damping[2][2],
+                r.damping[4][4]
+            );
+        }
+    }
+}

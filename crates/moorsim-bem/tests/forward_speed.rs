@@ -378,9 +378,8 @@ fn oblique_wigley_timman_newman_trace_study() {
 
 /// Timman–Newman on a body with no symmetry: the Wigley hull of
 /// [`turned_wigley_double_body`], 36 × 9 per half, turned by 30° and moved
-/// to (1.0, 0.5) m, default free-surface mesh. Ignored until the free-surface
-/// sheet's rays start on the waterline's principal axis (dd18t's patch to
-/// `free_surface_forcing.rs`, for its owner to merge): with the rays from the
+/// to (1.0, 0.5) m, default free-surface mesh, whose rays start on the
+/// waterline's principal axis (session 15): with the rays from the
 /// x axis a pointed end of a turned hull falls between two rays, the first
 /// ring chords it off and the residual jumps with the angle (24 × 6 at the
 /// origin: 0.0066 / 0.045 / 0.49 (A) at 0 / 1 / 2°, 0.86 at 10°); with the
@@ -390,7 +389,6 @@ fn oblique_wigley_timman_newman_trace_study() {
 /// panels per wavelength: not traced). Asserted < 5e-2: a factor 2 above the
 /// observed, 10–20 below the unpatched sheet's at 2–10°.
 #[test]
-#[ignore = "needs the sheet's rays on the waterline's principal axis (dd18t's patch for free_surface_forcing.rs)"]
 fn turned_wigley_timman_newman_holds_with_the_double_body_free_surface() {
     let low = turned_wigley_double_body((36, 9), 30.0, [1.0, 0.5], (8.0, 8.0));
     for (name, m) in [("dA/dU", low.added_mass_d_speed), ("dB/dU", low.damping_d_speed)] {

@@ -343,6 +343,17 @@ fn sheet_panels(body: &BemBody, mesh: &FreeSurfaceMesh, k_e: f64) -> Result<BemB
             c[1] + 0.5 * (a[1] + b[1]) * l / total,
         ]
     });
+    // the rays start on the waterline's principal axis (0 for a waterline
+    // symmetric about y = 0), so that the pointed ends of a turned hull lie on rays
+    let (sxx, syy, sxy) = edges.iter().zip(&lengths).fold((0.0, 0.0, 0.0), |(a, b, c), ((p, q), l)| {
+        let (dx, dy) = (0.5 * (p[0] + q[0]) - centre[0], 0.5 * (p[1] + q[1]) - centre[1]);
+        (a + l * dx * dx, b + l * dy * dy, c + l * dx * dy)
+    });
+    let theta0 = if sxy.abs() <= 1e-9 * (sxx + syy) {
+        0.0
+    } else {
+        0.5 * (2.0 * sxy).atan2(sxx - syy)
+    };
     let wavelength = 2.0 * std::f64::consts::PI / k_e;
     let h_max = wavelength / mesh.panels_per_wavelength;
     let r_wl_max = edges
@@ -358,7 +369,7 @@ fn sheet_panels(body: &BemBody, mesh: &FreeSurfaceMesh, k_e: f64) -> Result<BemB
     let radii_at = |n: usize| -> Result<Vec<f64>> {
         (0..n)
             .map(|i| {
-                let theta = 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+                let theta = theta0 + 2.0 * std::f64::consts::PI * i as f64 / n as f64;
                 waterline_radius(&edges, centre, theta)
                     .or_else(|| interpolated_radius(&edges, centre, theta))
                     .ok_or_else(|| {
@@ -412,7 +423,7 @@ fn sheet_panels(body: &BemBody, mesh: &FreeSurfaceMesh, k_e: f64) -> Result<BemB
         let radii = &by_count[&n];
         let node = |i: usize, dj: f64| -> [f64; 3] {
             let ii = i % n;
-            let theta = 2.0 * std::f64::consts::PI * ii as f64 / n as f64;
+            let theta = theta0 + 2.0 * std::f64::consts::PI * ii as f64 / n as f64;
             let r = radius(radii[ii], dj);
             [centre[0] + r * theta.cos(), centre[1] + r * theta.sin(), 0.0]
         };

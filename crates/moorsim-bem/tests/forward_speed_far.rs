@@ -322,9 +322,13 @@ fn thesis_tanker_control_surface_resolution_report() {
 /// terms (m-terms and Tuck's convective force with W, `BasisFlow::DoubleBodyHullTerms`)
 /// against the uniform stream. On the fixed cylinder they cannot change the
 /// drift (no radiation; the diffraction condition has no m-term; only the
-/// excitation force changes). Not a validation: the free-surface terms of A.25 (∇φ̄·∇φ₀) and the
-/// steady velocity in the near field's quadratic terms are not in the model
-/// yet (docs/theory/bem.md §7). Run with `--ignored --nocapture`.
+/// excitation force changes) except through the steady velocity W in ζ_r and
+/// at the control surface (dd18w). Not a validation: half the model. The
+/// free bodies (the Wigley hull, the floating hemisphere of
+/// [`hemisphere_case`] at KR = 1) also with the whole double-body model
+/// (`BasisFlow::DoubleBody`, default free-surface mesh): there the motions
+/// bring in the near field's III with W·∇∇φ and (∇W)∇φ (dd18w).
+/// Run with `--ignored --nocapture`.
 #[test]
 #[ignore = "study: double-body hull terms only, minutes"]
 fn double_body_hull_terms_b1_study() {
@@ -347,10 +351,11 @@ fn double_body_hull_terms_b1_study() {
             );
         }
     }
+    let full = BasisFlow::DoubleBody(moorsim_bem::forward_speed::FreeSurfaceMesh::default());
     let (b, s) = wigley_case();
     for kl in [5.0, 8.0] {
         let omega = (kl / 10.0 * G).sqrt();
-        for basis in [BasisFlow::Uniform, BasisFlow::DoubleBodyHullTerms] {
+        for basis in [BasisFlow::Uniform, BasisFlow::DoubleBodyHullTerms, full] {
             let mut sb = s.clone();
             sb.settings.low_speed_basis_flow = basis;
             let far = wave_drift_damping_far(&b, &sb, omega, 180.0, 0.1, &surface(6.5, 4.0)).expect("far");
@@ -362,6 +367,19 @@ fn double_body_hull_terms_b1_study() {
                 near.b1[0] / far.b1[0]
             );
         }
+    }
+    let (b, s) = hemisphere_case();
+    for basis in [BasisFlow::Uniform, full] {
+        let mut sb = s.clone();
+        sb.settings.low_speed_basis_flow = basis;
+        let far = wave_drift_damping_far(&b, &sb, G.sqrt(), 180.0, 0.05, &surface(2.5, 3.0)).expect("far");
+        let near = wave_drift_damping(&b, &sb, G.sqrt(), 180.0, 0.05).expect("near");
+        println!(
+            "hemisphere KR = 1 {basis:?}: B1 far {:.4e} near {:.4e} (near/far {:.3})",
+            far.b1[0],
+            near.b1[0],
+            near.b1[0] / far.b1[0]
+        );
     }
 }
 
@@ -479,8 +497,9 @@ fn dd17j_env(name: &str, default: &str) -> Vec<f64> {
 /// T = 2 m with the double-body flow in the hull terms and the free-surface
 /// forcing of A.25 (`BasisFlow::DoubleBody`), against the uniform stream and
 /// Aranha, over R_F and the free-surface panel size (environment as
-/// [`dd17j_env`]). Not yet in the model: W in the near field's quadratic
-/// terms and in the control surface's flux. Run with `--ignored --nocapture`.
+/// [`dd17j_env`]); since dd18w with the steady velocity W in the near field's
+/// ζ_r and III and in the control surface's ζ̂ and strip flux. Run with
+/// `--ignored --nocapture`.
 #[test]
 #[ignore = "study: double-body free-surface forcing, minutes"]
 fn double_body_free_surface_b1_study() {
@@ -522,37 +541,41 @@ fn double_body_free_surface_b1_study() {
     }
 }
 
-/// Issue 17's far vs near B₁ with the double-body flow in the hull terms and
-/// the free-surface condition (`BasisFlow::DoubleBody`, default free-surface
-/// mesh R_F = 8 r_wl, 8 panels per wavelength): the fixed cylinder R = 1 m,
-/// T = 2 m (32 × (4 + 8) per half), KR = 1, head seas, U = ±0.05 m/s. The
-/// far field (the momentum flux through S at R = 2.5 m, complete at O(U) up
-/// to the steady disturbance at S, ∇φ̄ ~ (a/R)³) and the near field (the
-/// pressure on the hull) are two integrations of the same O(τ) potentials:
-/// observed near/far 1.002 (the uniform stream: 0.74). Tolerance 5 %: over
-/// R_F = 4–16 r_wl, 5–12 panels per wavelength, the 48 × (6 + 12) mesh and a
-/// control surface at R = 4 m, near/far stays within 0.980–1.017 at KR = 0.6
-/// and 1.0 (docs/validation/bem.md). At KR = 1.5 it is 1.07–1.09 and does not
-/// fall with the mesh (the near field's missing steady velocity W, not done):
-/// not asserted there. Aranha (1994) from our zero-speed drift: observed far/Aranha
-/// 1.023 (uniform stream 0.553); asserted within 10 %, a band that only
-/// separates the two models: Aranha's formula is an estimate that the
-/// literature finds close to full steady-flow results for a vertical cylinder
-/// (Zhao & Faltinsen 1989, Grue & Palm 1993), no number of theirs available.
+/// Issue 17's far vs near B₁ with the double-body flow in the hull terms, the
+/// free-surface condition and (dd18w) the steady velocity W = U(−x̂ + ∇φ̄) in
+/// the near field's ζ_r and III and in the control surface's ζ̂ and strip
+/// flux (`BasisFlow::DoubleBody`, default free-surface mesh R_F = 8 r_wl, 8
+/// panels per wavelength): the fixed cylinder R = 1 m, T = 2 m (32 × (4 + 8)
+/// per half), KR = 1 and 1.5, head seas, U = ±0.05 m/s. The far field (the
+/// momentum flux through S at R = 2.5 m) and the near field (the pressure on
+/// the hull) are two integrations of the same O(τ) potentials: observed
+/// near/far 0.983 / 0.986 (before W was in both: 1.002 / 1.069; the uniform
+/// stream 0.74 / 0.48). Tolerance 5 %: over the 48 × (6 + 12) mesh and a
+/// control surface at R = 4 m near/far stays within 0.98–1.00 at KR = 1 and
+/// 1.5 (docs/validation/bem.md). Aranha (1994) from our zero-speed drift:
+/// observed far/Aranha 0.996 / 1.032 (uniform stream 0.553 / 0.590); asserted
+/// within 10 %, a band that only separates the two models: Aranha's formula
+/// is an estimate that the literature finds close to full steady-flow results
+/// for a vertical cylinder (Zhao & Faltinsen 1989, Grue & Palm 1993), no
+/// number of theirs available.
 #[test]
 fn double_body_far_and_near_b1_agree_on_the_fixed_cylinder() {
     use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
-    let (b, mut s) = cylinder_case(32, 4, 8);
+    let (b, uniform) = cylinder_case(32, 4, 8);
+    let mut s = uniform.clone();
     s.settings.low_speed_basis_flow = BasisFlow::DoubleBody(FreeSurfaceMesh::default());
-    let omega = G.sqrt();
-    let far = wave_drift_damping_far(&b, &s, omega, 180.0, 0.05, &surface(2.5, 3.0)).expect("far");
-    let near = wave_drift_damping(&b, &s, omega, 180.0, 0.05).expect("near");
-    let (_, aranha) = aranha_head_seas(&b, &s, omega);
-    let (rel, to_aranha) = (near.b1[0] / far.b1[0], far.b1[0] / aranha);
-    println!(
-        "B1 far {:.4e} near {:.4e} Aranha {aranha:.4e}: near/far {rel:.4}, far/Aranha {to_aranha:.4}",
-        far.b1[0], near.b1[0]
-    );
-    assert!((rel - 1.0).abs() < 0.05, "near/far {rel}");
-    assert!((to_aranha - 1.0).abs() < 0.10, "far/Aranha {to_aranha}");
+    for kr in [1.0, 1.5] {
+        let omega = (kr * G).sqrt();
+        let far = wave_drift_damping_far(&b, &s, omega, 180.0, 0.05, &surface(2.5, 3.0)).expect("far");
+        let near = wave_drift_damping(&b, &s, omega, 180.0, 0.05).expect("near");
+        // the zero-speed drift does not depend on the basis flow (U = 0)
+        let (_, aranha) = aranha_head_seas(&b, &uniform, omega);
+        let (rel, to_aranha) = (near.b1[0] / far.b1[0], far.b1[0] / aranha);
+        println!(
+            "KR {kr}: B1 far {:.4e} near {:.4e} Aranha {aranha:.4e}: near/far {rel:.4}, far/Aranha {to_aranha:.4}",
+            far.b1[0], near.b1[0]
+        );
+        assert!((rel - 1.0).abs() < 0.05, "KR {kr}: near/far {rel}");
+        assert!((to_aranha - 1.0).abs() < 0.10, "KR {kr}: far/Aranha {to_aranha}");
+    }
 }

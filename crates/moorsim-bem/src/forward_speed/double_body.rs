@@ -52,10 +52,10 @@ pub enum BasisFlow {
     DoubleBodyHullTerms,
     /// The double-body flow in the hull terms and in the free-surface
     /// condition: the forcing −2iω∇φ̄·∇φ + iωφ̄_zzφ of A.25 as a source sheet
-    /// on the free-surface mesh given ([`super::free_surface_forcing`]). The
-    /// steady velocity W in the near field's quadratic terms and in the
-    /// control surface's flux is not done, so this is a study option, not
-    /// validated (docs/theory/bem.md §7).
+    /// on the free-surface mesh given ([`super::free_surface_forcing`]), and
+    /// the steady velocity W in the near field's ζ_r and III and in the
+    /// control surface's ζ̂ and flux (dd18w). A study option: its cost on a
+    /// long hull and its convergence there are open (docs/theory/bem.md §7).
     DoubleBody(super::free_surface_forcing::FreeSurfaceMesh),
 }
 

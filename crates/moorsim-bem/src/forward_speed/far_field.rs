@@ -4,7 +4,7 @@
 //! and B₁ = −∂F̄/∂U from it.
 //!
 //! Frame moving with the body at +U, total velocity V = −U x̂ + ∇φ (uniform
-//! stream, φ̄ = 0 as in [`super::solve`]), Bernoulli with the pressure zero
+//! stream, φ̄ = 0 as in [`super::solve`]; the double-body flow below), Bernoulli with the pressure zero
 //! on the undisturbed surface far upstream: p = −ρ(φ_t − Uφₓ + ½|∇φ|² + gz)
 //! (Wichers 1988 eq. 2.6.2.3, 2.6.2.7 with Φ = −Ux + φ). The fluid between
 //! the body and the closed control surface S (the vertical cylinder and disk
@@ -45,6 +45,19 @@
 //! (incident wave of frequency ω₀, for which ζ̂_I = −(iω₀/g)φ̂_I exactly, plus
 //! the disturbance (σ₀ + τσ₁) ∗ G₀ + τ σ₀ ∗ G₁ of the diffraction and the
 //! motions at ω_e).
+//!
+//! About the double-body flow (`BasisFlow::DoubleBody*`) the steady velocity
+//! at S is W = U(−x̂ + ∇φ̄), ∇φ̄ = O((a/R)³) (a dipole far from the body),
+//! `DoubleBodyFlow::field_at` at the waterline points of S. It enters
+//! ζ̂ = −(1/g)(iω_e φ̂ + W·∇φ̂) and the strip's ρ⟨ζ(W_h φ_n + φ_h W_n)⟩, whose
+//! ∇φ̄ part adds −(ρU/2)∮Re(ζ̂(φ̄_h φ̂_n + φ̂_h φ̄_n)*) dl to F_h. The V_n-terms of
+//! the x-flux are now W_x times the second-order mean mass-flux density, with
+//! W_x = −U + Uφ̄ₓ: the −U part is −U times the zero mass flux as before; the
+//! Uφ̄ₓ part of the waves, ρUφ̄ₓ⟨ζφ_n⟩, is the first term above; its φ̄⁽²⁾ part
+//! (and the pressure −ρ∇φ̄·∇φ̄⁽²⁾U, the flux ρUφ̄⁽²⁾_hφ̄_n) needs the steady
+//! second-order potential, not computed: left out, O(U(a/R)³) relative to the
+//! φ̄⁽²⁾ terms the mass flux removes (docs/theory/bem.md §7). The surface part
+//! below z = 0 is unchanged (the mean of W·∇φ's products is first order in φ).
 //!
 //! Why a control surface at a finite distance and not the Kochin function at
 //! infinity: the O(τ) Green function is not uniform in the distance R — its
@@ -172,11 +185,19 @@ fn far_drift_with_flow(
         })
         .collect();
     let (on_surface, on_waterline) = total.split_at(surface.len());
+    // ∇φ̄ per unit speed at the waterline of S (the double-body flow only)
+    let steady: Option<Vec<[f64; 3]>> = flow.map(|fl| {
+        waterline
+            .iter()
+            .map(|p| fl.field_at(body, p.x_m, spec.settings.near_field_ratio).0)
+            .collect()
+    });
     let force = momentum_flux(
         &surface,
         on_surface,
         &waterline,
         on_waterline,
+        steady.as_deref(),
         [rho, g, we, speed_m_s],
     );
     Ok(LowSpeedFarDrift {
@@ -189,23 +210,40 @@ fn far_drift_with_flow(
 }
 
 /// [F_x, F_y] of the module docs from the total potential and velocity at the
-/// `surface` and `waterline` points; `water` = [ρ, g, ω_e, U].
+/// `surface` and `waterline` points; `water` = [ρ, g, ω_e, U]. `steady`: the
+/// double-body disturbance ∇φ̄ per unit speed at the waterline points (None
+/// for the uniform stream), which enters ζ̂ through W·∇φ and the strip's flux
+/// through the steady velocity's ∇φ̄ part (module docs).
 pub(crate) fn momentum_flux(
     surface: &[SurfacePoint],
     fields: &[(C, [C; 3])],
     waterline: &[SurfacePoint],
     waterline_fields: &[(C, [C; 3])],
+    steady: Option<&[[f64; 3]]>,
     water: [f64; 4],
 ) -> [f64; 2] {
     let [rho, g, we, u] = water;
     // the surface part is the zero-speed one (no waterline points passed)
     let s = mean_drift(surface, fields, &[], &[], rho, g, we);
     let mut f = [s[0], s[1]];
-    for (p, (phi, v)) in waterline.iter().zip(waterline_fields) {
-        let zeta = -(C::new(0.0, we) * phi - v[0] * u) / g;
+    for (q, (p, (phi, v))) in waterline.iter().zip(waterline_fields).enumerate() {
+        let zeta = C::new(0.0, we) * phi - v[0] * u;
+        let grad = steady.map(|s| s[q]);
+        let zeta = match grad {
+            None => -zeta / g,
+            Some(d) => -(zeta + (0..3).map(|c| v[c] * d[c]).sum::<C>() * u) / g,
+        };
         let strip = 0.25 * rho * g * zeta.norm_sqr() * p.weight;
         for (h, fh) in f.iter_mut().enumerate() {
             *fh += -strip * p.normal[h] + 0.5 * rho * u * p.normal[0] * (zeta * v[h].conj()).re * p.weight;
+        }
+        if let Some(d) = grad {
+            // −ρU⟨ζ(φ̄_h φ_n + φ_h φ̄_n)⟩ of the strip, n the horizontal normal of S
+            let vn: C = (0..2).map(|c| v[c] * p.normal[c]).sum();
+            let dn: f64 = (0..2).map(|c| d[c] * p.normal[c]).sum();
+            for (h, fh) in f.iter_mut().enumerate() {
+                *fh -= 0.5 * rho * u * (zeta * (vn * d[h] + v[h] * dn).conj()).re * p.weight;
+            }
         }
     }
     f
@@ -300,7 +338,7 @@ mod tests {
                 normal: [cn, sn, 0.0],
                 weight: 1.0,
             }];
-            let f = momentum_flux(&surface, &fields, &wl, &[field(0.0)], [rho, g, we, u]);
+            let f = momentum_flux(&surface, &fields, &wl, &[field(0.0)], None, [rho, g, we, u]);
             let e = 0.5 * rho * g * a * a;
             let kn = ct * cn + st * sn;
             let expect = [

@@ -22,6 +22,24 @@
 //! the same wave length"), and B₁ is the central difference
 //! B₁ = −(F̄(+U) − F̄(−U))/(2U), per unit amplitude squared.
 //!
+//! About the double-body flow (`BasisFlow::DoubleBody*`, W = U(−x̂ + ∇φ̄),
+//! tangent to the hull and to z = 0) the convective derivative is W·∇ in
+//! both places, and the first-order pressure at the displaced point adds
+//! the gradient of the steady velocity:
+//!
+//! ```text
+//! ζ_r = −(1/g)(iω_e φ + W·∇φ) − X₃,   W·∇φ = −Uφₓ + U∇φ̄·∇φ,
+//! III  (ρ/2) Re∫∫ X·((iω_e + W·∇)∇φ + (∇W)∇φ)* N dS,   ∇W = U H̄,
+//! ```
+//!
+//! H̄ the Hessian of φ̄ per unit speed. ∇φ̄ and H̄ are the stored centroid
+//! values of [`DoubleBodyFlow`] (fluid side: the waterline segment's panel
+//! for ζ_r, each panel for III), W·∇∇φ the difference of the field velocity
+//! along W at the centroid. The steady pressure −ρU²(½|∇φ̄|² − φ̄ₓ), the
+//! steady wave and the steady second-order potential are O(U²) or left out
+//! as in the thesis (docs/theory/bem.md §7). For φ̄ = 0 these are the
+//! uniform stream's formulas above, which the uniform path keeps bit for bit.
+//!
 //! The O(U) convective parts need only the zero-order disturbance (their
 //! O(τ) corrections are O(U²)): φₓ on the waterline from the centroid
 //! velocity of the panel the waterline segment belongs to, and ∂ₓ∇φ on the
@@ -179,13 +197,21 @@ fn mean_drift_with_flow(
             let phi_d = dist(&|p| phi[p][q] + phi1[p][q].0 * tau);
             let phi_dx = dist(&|p| field.velocity0[p][e][0]);
             let x3 = xi[2] + xi[3] * x[1] - xi[4] * x[0];
-            -(C::new(0.0, omega_rad_s) * phi_i + C::new(0.0, we) * phi_d - phi_dx * u) / g - x3
+            let zeta = C::new(0.0, omega_rad_s) * phi_i + C::new(0.0, we) * phi_d - phi_dx * u;
+            let zeta = match flow {
+                None => zeta,
+                Some(fl) => {
+                    let wave = (omega_rad_s, k, g, beta);
+                    zeta + steady_convection(fl, e, wave, x, &|c| dist(&|p| field.velocity0[p][e][c])) * u
+                }
+            };
+            -zeta / g - x3
         })
         .collect();
     let wl = waterline_term(body, &segments, &zr, rho, g);
     // the convective part of III, −(ρU/2) Re∫∫ X·(∂ₓ∇φ)* N dS
     let conv = if u != 0.0 {
-        convective_motion_term(body, &field, omega_rad_s, k, g, beta, &xi, we)
+        convective_motion_term(body, &field, flow, (omega_rad_s, k, g, beta), &xi, we)
     } else {
         [0.0; 6]
     };
@@ -284,18 +310,54 @@ fn add_forcing_velocity(body: &BemBody, field: &LowSpeedField, gv: &mut GaussVel
     }
 }
 
-/// Re∫∫ X·(∂ₓ∇φ)* N dS over the hull with the total zero-order potential
-/// (module docs: the disturbance part by differences of the field velocity
-/// off the centroids, extrapolated to the surface; the incident part exact,
-/// ∂ₓ∇φ_I = −ik cos β ∇φ_I).
-#[allow(clippy::too_many_arguments)]
+/// ∇φ̄·∇φ at the waterline point `x` of element `e` (per unit speed): the
+/// part of W·∇φ/U beyond the uniform stream's −φₓ in ζ_r (module docs). ∇φ̄
+/// the stored value at the element's centroid (fluid side); the incident
+/// part at `x` exactly, the disturbance `dist_velocity(c)` at the centroid.
+fn steady_convection(
+    flow: &DoubleBodyFlow,
+    e: usize,
+    (omega0, k, g, beta): (f64, f64, f64, f64),
+    x: [f64; 3],
+    dist_velocity: &dyn Fn(usize) -> C,
+) -> C {
+    let (_, vi) = incident_deep(omega0, k, g, beta, x);
+    let grad = flow.disturbance_velocity[e];
+    (0..3).map(|c| (vi[c] + dist_velocity(c)) * grad[c]).sum()
+}
+
+/// Where the convective derivative of III is taken at full element `i`: the
+/// unit direction e and the speed |w| with the stream per unit speed
+/// w = −|w| e (e = x̂, |w| = 1 for the uniform stream; the double-body
+/// flow's W/U at the centroid, tangent to the hull, otherwise).
+fn stream_direction(flow: Option<&DoubleBodyFlow>, i: usize) -> ([f64; 3], f64) {
+    match flow {
+        None => ([1.0, 0.0, 0.0], 1.0),
+        Some(fl) => {
+            let w = fl.steady_velocity(i);
+            let s = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
+            if s > 0.0 {
+                ([-w[0] / s, -w[1] / s, -w[2] / s], s)
+            } else {
+                ([1.0, 0.0, 0.0], 0.0)
+            }
+        }
+    }
+}
+
+/// Re∫∫ X·(D∇φ)* N dS over the hull with the total zero-order potential,
+/// where −U D∇φ is the convective part of the first-order pressure gradient
+/// at the displaced point, ∇(W·∇φ) = (W·∇)∇φ + (∇W)∇φ: D∇φ = ∂ₓ∇φ for the
+/// uniform stream, D∇φ = −(w·∇)∇φ − H̄∇φ for the double-body flow
+/// (w = W/U, H̄ the Hessian of φ̄ per unit speed at the centroid). The
+/// directional derivative by differences of the field velocity along the
+/// stream ([`stream_direction`]) off the centroids, extrapolated to the
+/// surface; the incident part exact, ∂_e∇φ_I = −ik(e·k̂)∇φ_I (module docs).
 fn convective_motion_term(
     body: &BemBody,
     field: &LowSpeedField,
-    omega0: f64,
-    k: f64,
-    g: f64,
-    beta: f64,
+    flow: Option<&DoubleBodyFlow>,
+    (omega0, k, g, beta): (f64, f64, f64, f64),
     xi: &[C; 6],
     we: f64,
 ) -> [f64; 6] {
@@ -304,14 +366,16 @@ fn convective_motion_term(
     for &i in &idx {
         let p = &body.elements[i].flat;
         let (eps, d) = (0.5 * p.radius, 0.25 * p.radius);
+        let (e, _) = stream_direction(flow, i);
         for s in [1.0, 2.0] {
             for sx in [1.0, -1.0] {
-                points.push([
-                    p.centroid[0] + s * eps * p.normal[0] + sx * d,
-                    p.centroid[1] + s * eps * p.normal[1],
-                    // below the free surface even where the hull flares outward
-                    (p.centroid[2] + s * eps * p.normal[2]).min(-0.05 * p.radius),
-                ]);
+                let x: [f64; 3] = std::array::from_fn(|c| p.centroid[c] + s * eps * p.normal[c]);
+                let x = match flow {
+                    None => [x[0] + sx * d, x[1], x[2]],
+                    Some(_) => std::array::from_fn(|c| x[c] + sx * d * e[c]),
+                };
+                // below the free surface even where the hull flares outward
+                points.push([x[0], x[1], x[2].min(-0.05 * p.radius)]);
             }
         }
     }
@@ -321,24 +385,39 @@ fn convective_motion_term(
         let el = &body.elements[i];
         let p = &el.flat;
         let d = 0.25 * p.radius;
-        // ∂ₓ∇φ_p at ε and 2ε, extrapolated linearly to the surface
-        let dxgrad = |pb: usize, c: usize| -> C {
+        let (e, speed) = stream_direction(flow, i);
+        // ∂_e∇φ_p at ε and 2ε, extrapolated linearly to the surface
+        let dgrad = |pb: usize, c: usize| -> C {
             let at = |s: usize| (v[pb][4 * n + 2 * s].1[c] - v[pb][4 * n + 2 * s + 1].1[c]) / (2.0 * d);
             at(0) * 2.0 - at(1)
         };
         let (_, gi) = incident_deep(omega0, k, g, beta, p.centroid);
-        let ikc = C::new(0.0, -k * beta.cos());
+        let ikc = match flow {
+            None => C::new(0.0, -k * beta.cos()),
+            Some(_) => C::new(0.0, -k * (e[0] * beta.cos() + e[1] * beta.sin())),
+        };
         let x = p.centroid;
         let motion = [
             xi[0] + xi[4] * x[2] - xi[5] * x[1],
             xi[1] + xi[5] * x[0] - xi[3] * x[2],
             xi[2] + xi[3] * x[1] - xi[4] * x[0],
         ];
+        let total_velocity = |c: usize| -> C {
+            gi[c]
+                + field.velocity0[6][i][c]
+                + (0..6)
+                    .map(|j| C::new(0.0, we) * xi[j] * field.velocity0[j][i][c])
+                    .sum::<C>()
+        };
         let s: f64 = (0..3)
             .map(|c| {
-                let dd = gi[c] * ikc
-                    + dxgrad(6, c)
-                    + (0..6).map(|j| C::new(0.0, we) * xi[j] * dxgrad(j, c)).sum::<C>();
+                let mut dd = gi[c] * ikc
+                    + dgrad(6, c)
+                    + (0..6).map(|j| C::new(0.0, we) * xi[j] * dgrad(j, c)).sum::<C>();
+                if let Some(fl) = flow {
+                    let h = fl.hessian[i][c];
+                    dd = dd * speed - (0..3).map(|d| total_velocity(d) * h[d]).sum::<C>();
+                }
                 (motion[c] * dd.conj()).re
             })
             .sum();

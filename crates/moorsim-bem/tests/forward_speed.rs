@@ -391,15 +391,23 @@ pub(crate) fn wigley_case() -> (BemBody, AnalysisSpec) {
 }
 
 /// U = 0 gives today's zero-speed near-field drift: the same solve, the same
-/// terms (the convective parts vanish with U), so only rounding differs.
+/// terms (the convective parts vanish with U), so only rounding differs;
+/// with the double-body flow's hull terms too (its m-terms and its steady
+/// velocity W in ζ_r and III carry U: dd18w).
 #[test]
 fn drift_at_zero_speed_is_the_zero_speed_near_field() {
+    use moorsim_bem::forward_speed::BasisFlow;
     let b = body();
     let mut s = spec();
     s.near_field_drift = true;
     let omega = 3.0;
-    for heading in [180.0, 150.0] {
+    for (heading, basis) in [
+        (180.0, BasisFlow::Uniform),
+        (150.0, BasisFlow::Uniform),
+        (150.0, BasisFlow::DoubleBodyHullTerms),
+    ] {
         s.headings_deg = vec![heading];
+        s.settings.low_speed_basis_flow = basis;
         let low =
             moorsim_bem::forward_speed::mean_drift_low_speed(&b, &s, omega, heading, 0.0).expect("drift");
         let zero = solve_frequency(&b, &s, omega).expect("zero speed");

@@ -550,9 +550,9 @@ fn double_body_free_surface_b1_study() {
 /// momentum flux through S at R = 2.5 m) and the near field (the pressure on
 /// the hull) are two integrations of the same O(τ) potentials: observed
 /// near/far 0.983 / 0.986 (before W was in both: 1.002 / 1.069; the uniform
-/// stream 0.74 / 0.48). Tolerance 5 %: over the 48 × (6 + 12) mesh and a
-/// control surface at R = 4 m near/far stays within 0.98–1.00 at KR = 1 and
-/// 1.5 (docs/validation/bem.md). Aranha (1994) from our zero-speed drift:
+/// stream 0.74 / 0.48). Tolerance 5 %: on the 48 × (6 + 12) mesh near/far is
+/// 0.987 / 0.979, with the control surface at R = 4 m 0.972 / 0.961 (the
+/// O(U²) remainder grows with R; docs/validation/bem.md). Aranha (1994) from our zero-speed drift:
 /// observed far/Aranha 0.996 / 1.032 (uniform stream 0.553 / 0.590); asserted
 /// within 10 %, a band that only separates the two models: Aranha's formula
 /// is an estimate that the literature finds close to full steady-flow results

@@ -146,6 +146,109 @@ fn bad_input_gives_located_errors() {
     }
 }
 
+/// `drift_damping_basis_flow` and the free-surface mesh keys: a wrong value,
+/// the key without `drift_damping_speed_m_s`, a mesh key beside the uniform
+/// stream and a mesh value out of range each name the key and what to write.
+#[test]
+fn drift_damping_basis_flow_errors_name_the_key() {
+    let speed = "[analysis.bem]\ndrift_damping_speed_m_s = 0.1";
+    let cases = [
+        (
+            "basis-value",
+            CASE.replace("[analysis.bem]", &format!("{speed}\ndrift_damping_basis_flow = \"double-body\"")),
+            [
+                "analysis.bem.drift_damping_basis_flow",
+                "`double-body`: use \"uniform\" (the default) or \"double_body\"",
+            ],
+        ),
+        (
+            "basis-no-speed",
+            CASE.replace("[analysis.bem]", "[analysis.bem]\ndrift_damping_basis_flow = \"double_body\""),
+            [
+                "analysis.bem.drift_damping_basis_flow",
+                "needs analysis.bem.drift_damping_speed_m_s",
+            ],
+        ),
+        (
+            "mesh-no-speed",
+            CASE.replace("[analysis.bem]", "[analysis.bem]\nfree_surface_ring_growth = 1.1"),
+            [
+                "analysis.bem.free_surface_ring_growth",
+                "needs analysis.bem.drift_damping_speed_m_s",
+            ],
+        ),
+        (
+            "mesh-uniform",
+            CASE.replace("[analysis.bem]", &format!("{speed}\nfree_surface_ring_growth = 1.1")),
+            [
+                "analysis.bem.free_surface_ring_growth",
+                "drift_damping_basis_flow = \"double_body\"",
+            ],
+        ),
+        (
+            "mesh-value",
+            CASE.replace(
+                "[analysis.bem]",
+                &format!(
+                    "{speed}\ndrift_damping_basis_flow = \"double_body\"\nfree_surface_outer_radius_over_waterline = 0.5"
+                ),
+            ),
+            [
+                "analysis.bem.free_surface_outer_radius_over_waterline",
+                "must be a finite number > 1",
+            ],
+        ),
+    ];
+    for (name, text, expect) in cases {
+        let (o, _) = run_case(name, &text);
+        assert!(!o.status.success(), "{name} should fail");
+        let err = String::from_utf8_lossy(&o.stderr);
+        for e in expect {
+            assert!(err.contains(e), "{name}: expected `{e}` in: {err}");
+        }
+    }
+}
+
+/// `drift_damping_basis_flow = "double_body"` reaches the library and is
+/// recorded: the database's table is method "panel_low_speed_double_body",
+/// the summary gives the basis flow and the free-surface mesh (the keys
+/// given, the library's defaults for the rest). A mapping check, not a
+/// physics one: the double-body B₁ is checked in moorsim-bem's
+/// tests/forward_speed*.rs (the fixed cylinder against Aranha, far against near).
+#[test]
+fn drift_damping_basis_flow_is_recorded() {
+    let text = CASE
+        .replace("drift = [\"far_field\", \"near_field\"]", "drift = []")
+        .replace(
+            "[analysis.bem]",
+            "[analysis.bem]\ndrift_damping_speed_m_s = 0.1\ndrift_damping_basis_flow = \"double_body\"\n\
+         free_surface_outer_radius_over_waterline = 2.0\nfree_surface_panels_per_wavelength = 4.0",
+        );
+    let (o, out) = run_case("basis-double-body", &text);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary"))
+        .expect("json");
+    let t = &s["load_cases"][0]["bem"]["wave_drift_damping"];
+    assert_eq!(t["method"], "panel_low_speed_double_body", "{t}");
+    assert_eq!(t["basis_flow"], "double_body", "{t}");
+    let m = &t["free_surface_mesh"];
+    assert_eq!(m["outer_radius_over_waterline"].as_f64(), Some(2.0), "{m}");
+    assert_eq!(m["panels_per_wavelength"].as_f64(), Some(4.0), "{m}");
+    assert_eq!(m["first_ring_over_segment"].as_f64(), Some(0.5), "{m}");
+    assert_eq!(m["ring_growth"].as_f64(), Some(1.25), "{m}");
+    let b1 = t["values"][0][0][0].as_f64().expect("B1 surge");
+    assert!(b1.is_finite(), "{t}");
+    let db = walk(&out)
+        .into_iter()
+        .find(|p| p.ends_with("hydrodb.json"))
+        .expect("hydrodb.json");
+    let db: Value = serde_json::from_str(&std::fs::read_to_string(db).expect("db")).expect("json");
+    assert_eq!(
+        db["wave_drift_damping"][0]["method"],
+        "panel_low_speed_double_body"
+    );
+}
+
 /// Finite depth through the CLI: the hemisphere in water of depth 5R gives
 /// the infinite-depth heave added mass and damping within 1 % (at KR = 1
 /// and kh ≈ 5 the bed is felt at the e^{-2kh} ≈ 5e-5 level; the library test

@@ -10,6 +10,7 @@ use anyhow::{Result, bail};
 use serde_json::{Map, Value, json};
 
 use moorsim_bem::analysis::{AnalysisSpec, run as run_bem};
+use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
 use moorsim_bem::solver::Formulation;
 use moorsim_bem::{BemBody, SolverSettings};
 use moorsim_core::WaterDepth;
@@ -232,6 +233,7 @@ fn prepare(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Result<Prepared> {
         None => None,
     };
     let damping_dofs = drift_damping_velocity_dofs(case, lc, spec)?;
+    let basis_flow = drift_damping_basis_flow(case, lc, spec)?;
     let zero = [[0.0; 6]; 6];
     let settings = SolverSettings {
         near_field_ratio: match spec.near_field_ratio {
@@ -244,6 +246,7 @@ fn prepare(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Result<Prepared> {
             Some(false) => None,
             Some(true) | None => SolverSettings::default().compression,
         },
+        low_speed_basis_flow: basis_flow,
         ..SolverSettings::default()
     };
     let aspec = AnalysisSpec {
@@ -309,6 +312,138 @@ fn drift_damping_velocity_dofs(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Re
         ));
     }
     Ok(dofs)
+}
+
+/// The accepted values of `drift_damping_basis_flow`.
+const BASIS_FLOWS: &str = "\"uniform\" (the default) or \"double_body\"";
+
+/// `drift_damping_basis_flow` and the free-surface mesh keys, checked:
+/// the library's [`BasisFlow`] (default uniform), the mesh keys only with
+/// "double_body", all only with `drift_damping_speed_m_s`.
+fn drift_damping_basis_flow(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Result<BasisFlow> {
+    let key = "analysis.bem.drift_damping_basis_flow";
+    let mesh_keys = [
+        (
+            "free_surface_outer_radius_over_waterline",
+            spec.free_surface_outer_radius_over_waterline,
+        ),
+        (
+            "free_surface_panels_per_wavelength",
+            spec.free_surface_panels_per_wavelength,
+        ),
+        (
+            "free_surface_first_ring_over_segment",
+            spec.free_surface_first_ring_over_segment,
+        ),
+        ("free_surface_ring_growth", spec.free_surface_ring_growth),
+    ];
+    let given_mesh_key = mesh_keys.iter().find(|(_, v)| v.is_some()).map(|(k, _)| *k);
+    let name = spec.drift_damping_basis_flow.as_deref();
+    if spec.drift_damping_speed_m_s.is_none()
+        && let Some(k) = name.map(|_| "drift_damping_basis_flow").or(given_mesh_key)
+    {
+        bail!(case.key_error(
+            lc,
+            &format!("analysis.bem.{k}"),
+            "needs analysis.bem.drift_damping_speed_m_s (the speed step of the wave drift damping)"
+        ));
+    }
+    match name {
+        None | Some("uniform") => {
+            if let Some(k) = given_mesh_key {
+                bail!(case.key_error(
+                    lc,
+                    &format!("analysis.bem.{k}"),
+                    "is a parameter of the free-surface mesh of drift_damping_basis_flow = \"double_body\": set that, or drop this key"
+                ));
+            }
+            Ok(BasisFlow::Uniform)
+        }
+        Some("double_body") => Ok(BasisFlow::DoubleBody(free_surface_mesh(case, lc, spec)?)),
+        Some(other) => bail!(case.key_error(
+            lc,
+            key,
+            format!("unknown basis flow `{other}`: use {BASIS_FLOWS}")
+        )),
+    }
+}
+
+/// The free-surface mesh of the double-body basis flow: the library's
+/// [`FreeSurfaceMesh`] defaults, each key checked where it is given.
+fn free_surface_mesh(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Result<FreeSurfaceMesh> {
+    let d = FreeSurfaceMesh::default();
+    let checked =
+        |name: &str, value: Option<f64>, default: f64, ok: fn(f64) -> bool, what: &str| -> Result<f64> {
+            match value {
+                None => Ok(default),
+                Some(v) if v.is_finite() && ok(v) => Ok(v),
+                Some(v) => Err(case.key_error(
+                    lc,
+                    &format!("analysis.bem.{name}"),
+                    format!("must be {what}, got {v}"),
+                )),
+            }
+        };
+    Ok(FreeSurfaceMesh {
+        outer_radius_over_waterline: checked(
+            "free_surface_outer_radius_over_waterline",
+            spec.free_surface_outer_radius_over_waterline,
+            d.outer_radius_over_waterline,
+            |v| v > 1.0,
+            "a finite number > 1 (R_F beyond the waterline)",
+        )?,
+        panels_per_wavelength: checked(
+            "free_surface_panels_per_wavelength",
+            spec.free_surface_panels_per_wavelength,
+            d.panels_per_wavelength,
+            |v| v > 0.0,
+            "a finite number > 0",
+        )?,
+        first_ring_over_segment: checked(
+            "free_surface_first_ring_over_segment",
+            spec.free_surface_first_ring_over_segment,
+            d.first_ring_over_segment,
+            |v| v > 0.0,
+            "a finite number > 0",
+        )?,
+        growth: checked(
+            "free_surface_ring_growth",
+            spec.free_surface_ring_growth,
+            d.growth,
+            |v| v >= 1.0,
+            "a finite number >= 1",
+        )?,
+    })
+}
+
+/// The `method` of a low-speed wave drift damping table, which records its
+/// basis flow: "panel_low_speed" (the uniform stream, as the library's
+/// tables and the databases written before the basis flow was a key) or
+/// "panel_low_speed_double_body".
+pub(crate) fn low_speed_method(basis: BasisFlow) -> &'static str {
+    match basis {
+        BasisFlow::Uniform => moorsim_bem::forward_speed::PANEL_LOW_SPEED,
+        BasisFlow::DoubleBody(_) => "panel_low_speed_double_body",
+        BasisFlow::DoubleBodyHullTerms => "panel_low_speed_double_body_hull_terms",
+    }
+}
+
+/// The summary's record of the basis flow: its key value and, for the
+/// double-body flow, the free-surface mesh used (null otherwise).
+fn basis_flow_summary(basis: BasisFlow) -> (Value, Value) {
+    match basis {
+        BasisFlow::Uniform => (json!("uniform"), Value::Null),
+        BasisFlow::DoubleBodyHullTerms => (json!("double_body_hull_terms"), Value::Null),
+        BasisFlow::DoubleBody(m) => (
+            json!("double_body"),
+            json!({
+                "outer_radius_over_waterline": m.outer_radius_over_waterline,
+                "panels_per_wavelength": m.panels_per_wavelength,
+                "first_ring_over_segment": m.first_ring_over_segment,
+                "ring_growth": m.growth,
+            }),
+        ),
+    }
 }
 
 /// `drift_damping_speed_m_s`, checked: positive, deep water, no lid.
@@ -511,7 +646,8 @@ fn compute(case: &Case, lc: &LoadCase, p: &Prepared) -> Result<(Value, HydroDb)>
             } else {
                 sway_wave_drift_damping_table(&body, &p.aspec, u, progress)
             };
-            let table = at(case, lc, "analysis.bem.drift_damping_speed_m_s", table)?;
+            let mut table = at(case, lc, "analysis.bem.drift_damping_speed_m_s", table)?;
+            table.method = low_speed_method(p.aspec.settings.low_speed_basis_flow).to_string();
             db.wave_drift_damping.push(table);
         }
     }
@@ -584,6 +720,7 @@ fn compute(case: &Case, lc: &LoadCase, p: &Prepared) -> Result<(Value, HydroDb)>
     }
     s.insert("drift_far_field".into(), drift_of("far_field"));
     s.insert("drift_near_field".into(), drift_of("near_field"));
+    let (basis, free_surface) = basis_flow_summary(p.aspec.settings.low_speed_basis_flow);
     for t in &db.wave_drift_damping {
         // −∂F̄/∂U (surge, `wave_drift_damping`) and −∂F̄/∂V (sway,
         // `wave_drift_damping_sway`) per unit amplitude², [heading][frequency][dof]
@@ -594,7 +731,14 @@ fn compute(case: &Case, lc: &LoadCase, p: &Prepared) -> Result<(Value, HydroDb)>
         };
         s.insert(
             name.into(),
-            json!({"method": t.method, "velocity_dof": t.velocity_dof, "speed_step_m_s": p.drift_damping_speed_m_s, "values": t.values}),
+            json!({
+                "method": t.method,
+                "velocity_dof": t.velocity_dof,
+                "speed_step_m_s": p.drift_damping_speed_m_s,
+                "basis_flow": basis,
+                "free_surface_mesh": free_surface,
+                "values": t.values
+            }),
         );
     }
     if let Some(check) = drift_consistency(&result.results, headings, omega, horizontal_size_m(&body)) {

@@ -100,6 +100,23 @@ pub struct BemSpec {
     /// `velocity_dof` 1, −∂F̄/∂V, by the same solve on the body turned by
     /// −90°: twice the O(τ) cost). Needs `drift_damping_speed_m_s`.
     pub drift_damping_velocity_dofs: Option<Vec<String>>,
+    /// The steady basis flow of the low-speed problem
+    /// (`moorsim_bem::forward_speed::BasisFlow`): "uniform" (default, the
+    /// stream −U x̂ of Wichers §2.6) or "double_body" (the double-body flow
+    /// in the hull terms and the free-surface forcing of A.25, on a
+    /// truncated free-surface mesh; a study option, docs/theory/bem.md §7).
+    /// Needs `drift_damping_speed_m_s`.
+    pub drift_damping_basis_flow: Option<String>,
+    /// The free-surface mesh of "double_body"
+    /// (`moorsim_bem::forward_speed::FreeSurfaceMesh`): its outer radius R_F
+    /// over the largest waterline radius (> 1; library default 8).
+    pub free_surface_outer_radius_over_waterline: Option<f64>,
+    /// Its largest panel: the encounter wavelength over this (> 0; default 8).
+    pub free_surface_panels_per_wavelength: Option<f64>,
+    /// Its first ring's width over the mean waterline segment (> 0; default 0.5).
+    pub free_surface_first_ring_over_segment: Option<f64>,
+    /// The ratio of successive ring widths (≥ 1; default 1.25).
+    pub free_surface_ring_growth: Option<f64>,
     /// H-matrix compression of the far interactions (default true: the
     /// library's rule, compressed from
     /// `moorsim_bem::solver::DEFAULT_COMPRESSION_MIN_UNKNOWNS` elements per

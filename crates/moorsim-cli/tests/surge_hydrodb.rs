@@ -276,6 +276,10 @@ fn a_computed_wave_drift_damping_feeds_the_surge_analysis() {
         serde_json::from_str(&std::fs::read_to_string(out.join("spectrum-1/hydrodb.json")).unwrap()).unwrap();
     let b1 = &db["wave_drift_damping"][0];
     assert_eq!(b1["method"], "panel_low_speed", "{b1}");
+    // the default basis flow, recorded in the summary (dd18c)
+    let t = &lc["bem"]["wave_drift_damping"];
+    assert_eq!(t["basis_flow"], "uniform", "{t}");
+    assert!(t.get("free_surface_mesh").is_none(), "{t}");
     let w: Vec<f64> = db["omega_rad_s"]
         .as_array()
         .unwrap()

@@ -429,21 +429,28 @@ pub(crate) fn low_speed_method(basis: BasisFlow) -> &'static str {
 }
 
 /// The summary's record of the basis flow: its key value and, for the
-/// double-body flow, the free-surface mesh used (null otherwise).
-fn basis_flow_summary(basis: BasisFlow) -> (Value, Value) {
-    match basis {
-        BasisFlow::Uniform => (json!("uniform"), Value::Null),
-        BasisFlow::DoubleBodyHullTerms => (json!("double_body_hull_terms"), Value::Null),
-        BasisFlow::DoubleBody(m) => (
-            json!("double_body"),
+/// double-body flow, the free-surface mesh used (no key otherwise: the
+/// summary holds no nulls there).
+fn basis_flow_summary(basis: BasisFlow) -> Map<String, Value> {
+    let mut m = Map::new();
+    let name = match basis {
+        BasisFlow::Uniform => "uniform",
+        BasisFlow::DoubleBodyHullTerms => "double_body_hull_terms",
+        BasisFlow::DoubleBody(_) => "double_body",
+    };
+    m.insert("basis_flow".into(), json!(name));
+    if let BasisFlow::DoubleBody(f) = basis {
+        m.insert(
+            "free_surface_mesh".into(),
             json!({
-                "outer_radius_over_waterline": m.outer_radius_over_waterline,
-                "panels_per_wavelength": m.panels_per_wavelength,
-                "first_ring_over_segment": m.first_ring_over_segment,
-                "ring_growth": m.growth,
+                "outer_radius_over_waterline": f.outer_radius_over_waterline,
+                "panels_per_wavelength": f.panels_per_wavelength,
+                "first_ring_over_segment": f.first_ring_over_segment,
+                "ring_growth": f.growth,
             }),
-        ),
+        );
     }
+    m
 }
 
 /// `drift_damping_speed_m_s`, checked: positive, deep water, no lid.
@@ -720,7 +727,6 @@ fn compute(case: &Case, lc: &LoadCase, p: &Prepared) -> Result<(Value, HydroDb)>
     }
     s.insert("drift_far_field".into(), drift_of("far_field"));
     s.insert("drift_near_field".into(), drift_of("near_field"));
-    let (basis, free_surface) = basis_flow_summary(p.aspec.settings.low_speed_basis_flow);
     for t in &db.wave_drift_damping {
         // −∂F̄/∂U (surge, `wave_drift_damping`) and −∂F̄/∂V (sway,
         // `wave_drift_damping_sway`) per unit amplitude², [heading][frequency][dof]
@@ -729,17 +735,12 @@ fn compute(case: &Case, lc: &LoadCase, p: &Prepared) -> Result<(Value, HydroDb)>
         } else {
             "wave_drift_damping_sway"
         };
-        s.insert(
-            name.into(),
-            json!({
-                "method": t.method,
-                "velocity_dof": t.velocity_dof,
-                "speed_step_m_s": p.drift_damping_speed_m_s,
-                "basis_flow": basis,
-                "free_surface_mesh": free_surface,
-                "values": t.values
-            }),
-        );
+        let mut entry = basis_flow_summary(p.aspec.settings.low_speed_basis_flow);
+        entry.insert("method".into(), json!(t.method));
+        entry.insert("velocity_dof".into(), json!(t.velocity_dof));
+        entry.insert("speed_step_m_s".into(), json!(p.drift_damping_speed_m_s));
+        entry.insert("values".into(), json!(t.values));
+        s.insert(name.into(), Value::Object(entry));
     }
     if let Some(check) = drift_consistency(&result.results, headings, omega, horizontal_size_m(&body)) {
         s.insert("drift_consistency".into(), check);

@@ -220,6 +220,10 @@ fn drift_damping_basis_flow_is_recorded() {
     let text = CASE
         .replace("drift = [\"far_field\", \"near_field\"]", "drift = []")
         .replace(
+            "panels_around = 32, panels_polar = 12",
+            "panels_around = 16, panels_polar = 6",
+        )
+        .replace(
             "[analysis.bem]",
             "[analysis.bem]\ndrift_damping_speed_m_s = 0.1\ndrift_damping_basis_flow = \"double_body\"\n\
          free_surface_outer_radius_over_waterline = 2.0\nfree_surface_panels_per_wavelength = 4.0",

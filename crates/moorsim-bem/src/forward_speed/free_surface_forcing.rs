@@ -345,10 +345,13 @@ fn sheet_panels(body: &BemBody, mesh: &FreeSurfaceMesh, k_e: f64) -> Result<BemB
     });
     // the rays start on the waterline's principal axis (0 for a waterline
     // symmetric about y = 0), so that the pointed ends of a turned hull lie on rays
-    let (sxx, syy, sxy) = edges.iter().zip(&lengths).fold((0.0, 0.0, 0.0), |(a, b, c), ((p, q), l)| {
-        let (dx, dy) = (0.5 * (p[0] + q[0]) - centre[0], 0.5 * (p[1] + q[1]) - centre[1]);
-        (a + l * dx * dx, b + l * dy * dy, c + l * dx * dy)
-    });
+    let (sxx, syy, sxy) = edges
+        .iter()
+        .zip(&lengths)
+        .fold((0.0, 0.0, 0.0), |(a, b, c), ((p, q), l)| {
+            let (dx, dy) = (0.5 * (p[0] + q[0]) - centre[0], 0.5 * (p[1] + q[1]) - centre[1]);
+            (a + l * dx * dx, b + l * dy * dy, c + l * dx * dy)
+        });
     let theta0 = if sxy.abs() <= 1e-9 * (sxx + syy) {
         0.0
     } else {

@@ -413,6 +413,7 @@ fn free_surface_mesh(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Result<FreeS
             |v| v >= 1.0,
             "a finite number >= 1",
         )?,
+        ..d
     })
 }
 
@@ -447,6 +448,7 @@ fn basis_flow_summary(basis: BasisFlow) -> Map<String, Value> {
                 "panels_per_wavelength": f.panels_per_wavelength,
                 "first_ring_over_segment": f.first_ring_over_segment,
                 "ring_growth": f.growth,
+                "angular_step_by_waterline": f.angular_step_by_waterline,
             }),
         );
     }

@@ -54,8 +54,12 @@ pub enum BasisFlow {
     /// condition: the forcing −2iω∇φ̄·∇φ + iωφ̄_zzφ of A.25 as a source sheet
     /// on the free-surface mesh given ([`super::free_surface_forcing`]), and
     /// the steady velocity W in the near field's ζ_r and III and in the
-    /// control surface's ζ̂ and flux (dd18w). A study option: its cost on a
-    /// long hull and its convergence there are open (docs/theory/bem.md §7).
+    /// control surface's ζ̂ and flux (dd18w). The consistent O(U) model and
+    /// the recommended one for B₁: near and far field agree on the fixed
+    /// cylinder and on the thesis tanker, Timman–Newman holds, Table 4.1's σ
+    /// within −1 … +10 % of the thesis' (uniform stream +6 … +24 %); 4.8–6×
+    /// a zero-speed frequency per O(τ) solve on the tanker, so not yet the
+    /// default (docs/theory/bem.md §7, docs/validation/bem.md).
     DoubleBody(super::free_surface_forcing::FreeSurfaceMesh),
 }
 

@@ -204,6 +204,16 @@ impl BemBody {
         BemBody::from_stored(stored, self.n_body, self.n_lid, symmetry)
     }
 
+    /// The same body without its lid (the stored body panels and their images).
+    pub(crate) fn hull_only(&self) -> BemBody {
+        BemBody::from_stored(
+            self.elements[..self.n_body].to_vec(),
+            self.n_body,
+            0,
+            self.symmetry,
+        )
+    }
+
     /// Elements per image (body + lid).
     pub fn n_elements(&self) -> usize {
         self.n_body + self.n_lid

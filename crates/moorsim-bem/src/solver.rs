@@ -204,6 +204,14 @@ pub struct SolverSettings {
     /// Wichers §2.6) or the double-body flow's hull terms (a study option,
     /// not validated: docs/theory/bem.md §7).
     pub low_speed_basis_flow: crate::forward_speed::BasisFlow,
+    /// Let the low-speed O(τ) solve take a body with the irregular-frequency
+    /// lid (its rows carry the O(τ) interior condition, docs/theory/bem.md
+    /// §7). A study option, off by default (a body with a lid is then refused):
+    /// on the Wigley hull and the fixed cylinder the lid moves the O(τ)
+    /// results by discretisation-level amounts, but on the hemisphere with the
+    /// uniform stream it breaks the Timman–Newman waterline identity
+    /// (docs/validation/bem.md), not explained yet.
+    pub low_speed_lid: bool,
 }
 
 /// The suggested [`SolverSettings::gauss_velocity_wave_centroid_ratio`]: the
@@ -310,6 +318,7 @@ impl Default for SolverSettings {
                 ..Compression::default()
             }),
             low_speed_basis_flow: crate::forward_speed::BasisFlow::Uniform,
+            low_speed_lid: false,
         }
     }
 }
@@ -1045,7 +1054,7 @@ pub fn assemble_with_rhs(
     let fused_rhs = rhs.filter(|_| potential_formulation);
     let nr = fused_rhs.map_or(0, |r| r.len());
     let bp: Vec<Mat<C>> = match fused_rhs {
-        Some(r) => (0..np).map(|p| parity_rhs(body, r, p)).collect(),
+        Some(r) => (0..np).map(|p| parity_rhs(body, r, p, false)).collect(),
         None => Vec::new(),
     };
     // matrices [parity][system, potential (, ∂/∂x, ∂/∂y, ∂/∂z)], written in place
@@ -1958,12 +1967,12 @@ pub struct FieldSolution {
 }
 
 /// The parity-`p` component of the right-hand sides `rhs[k][J]` on the stored
-/// elements (ne × problems; lid rows 0).
-fn parity_rhs(body: &BemBody, rhs: &[Vec<C>], p: usize) -> Mat<C> {
+/// elements (ne × problems; lid rows 0 unless `lid_rows`).
+fn parity_rhs(body: &BemBody, rhs: &[Vec<C>], p: usize, lid_rows: bool) -> Mat<C> {
     let ne = body.n_elements();
     let nimg = body.images.len();
     Mat::from_fn(ne, rhs.len(), |e, k| {
-        if e >= body.n_body {
+        if e >= body.n_body && !lid_rows {
             return ZERO;
         }
         let mut s = ZERO;
@@ -2027,6 +2036,29 @@ pub fn solve_logged(
     inf: &Influence,
     rhs: &[Vec<C>],
 ) -> Result<(FieldSolution, Vec<ParitySolve>)> {
+    solve_rows(body, inf, rhs, false)
+}
+
+/// [`solve`] with the lid rows' right-hand sides taken as given (the source
+/// formulation's interior condition ∂φ/∂n = rhs below the lid, instead of 0):
+/// the O(τ) problem's lid rows carry the known τ-terms
+/// ([`crate::forward_speed`], docs/theory/bem.md §7).
+pub(crate) fn solve_with_lid_rows(body: &BemBody, inf: &Influence, rhs: &[Vec<C>]) -> Result<FieldSolution> {
+    if inf.formulation != Formulation::Source {
+        return Err(Error::invalid(
+            "formulation",
+            "lid-row right-hand sides are defined for the source formulation only",
+        ));
+    }
+    solve_rows(body, inf, rhs, true).map(|(sol, _)| sol)
+}
+
+fn solve_rows(
+    body: &BemBody,
+    inf: &Influence,
+    rhs: &[Vec<C>],
+    lid_rows: bool,
+) -> Result<(FieldSolution, Vec<ParitySolve>)> {
     let potential_formulation = inf.formulation == Formulation::Potential;
     let ne = body.n_elements();
     let nimg = body.images.len();
@@ -2054,7 +2086,7 @@ pub fn solve_logged(
     let mut velocity = has_grad.then(|| vec![vec![[ZERO; 3]; nf]; nr]);
     let mut log = Vec::with_capacity(body.n_parities());
     for p in 0..body.n_parities() {
-        let b = parity_rhs(body, rhs, p);
+        let b = parity_rhs(body, rhs, p, lid_rows);
         // potential formulation: (½I + D) φ − S_L μ = S V_n on the body and
         // −D φ + S_L μ = −S V_n on the lid (module docs)
         let b = if potential_formulation {

@@ -163,6 +163,95 @@ fn fore_aft_symmetry_and_timman_newman() {
     }
 }
 
+/// The O(τ) solve with the default irregular-frequency lid (dd18lid; the lid
+/// rows carry the O(τ) interior condition, docs/theory/bem.md §7; the study
+/// option `SolverSettings::low_speed_lid`, refused without it) on the
+/// hemisphere of [`fore_aft_symmetry_and_timman_newman`] at the same regular
+/// frequency (KR = 0.92): at U = 0 it is the zero-speed solve with the lid
+/// (rounding, 1e-9); at U = 0.2 m/s the fore–aft symmetry holds with the lid
+/// (1e-6 of the largest O(U) coupling, rounding: the lid is fore–aft
+/// symmetric too). Printed, not asserted (why the lid is a study option):
+/// ∂A/∂U moves by 0.10 of its largest entry (∂A₃₁/∂U 1.00 → 0.90; ∂B/∂U by
+/// 5e-3; the zero-speed A, B by 8.6e-3), and the Timman–Newman defect less
+/// the waterline integral is 0.14 (A) / 0.063 (B) of the largest entry with
+/// the lid against 0.012 / 0.035 without: not the lid rows' quadrature (2 × 2
+/// or 4 × 4 sub-squares of 2 × 2 Gauss on the lid's G₁ sources change it by
+/// < 0.5 %), not explained yet.
+#[test]
+fn the_lid_in_the_o_tau_solve_on_the_hemisphere() {
+    let half = hemisphere(1.0, 32, 10, true).expect("mesh");
+    let quarter = common::quarter(&half);
+    let lid = moorsim_bem::lid::default_lid(&quarter, moorsim_bem::lid::default_panel_size_m(&quarter))
+        .expect("lid");
+    let lidded = BemBody::new(&quarter, Some(&lid)).expect("body with lid");
+    let mut s = spec();
+    let omega = 3.0;
+    assert!(
+        solve_low_speed(&lidded, &s, omega, 180.0, 0.2).is_err(),
+        "a lid is refused by default"
+    );
+    s.settings.low_speed_lid = true;
+    let at_rest = solve_low_speed(&lidded, &s, omega, 180.0, 0.0).expect("low speed, U = 0");
+    let zero = solve_frequency(&lidded, &s, omega).expect("zero speed");
+    let zero_plain = solve_frequency(&body(), &s, omega).expect("zero speed, no lid");
+    let big0 = zero
+        .added_mass
+        .iter()
+        .flatten()
+        .fold(0.0f64, |a, v| a.max(v.abs()));
+    let mut cost0 = 0.0f64;
+    for i in 0..6 {
+        for j in 0..6 {
+            assert!((at_rest.added_mass[i][j] - zero.added_mass[i][j]).abs() < 1e-9 * big0);
+            assert!((at_rest.damping[i][j] - zero.damping[i][j]).abs() < 1e-9 * big0 * omega);
+            cost0 = cost0
+                .max((zero.added_mass[i][j] - zero_plain.added_mass[i][j]).abs() / big0)
+                .max((zero.damping[i][j] - zero_plain.damping[i][j]).abs() / (big0 * omega));
+        }
+    }
+    let with = solve_low_speed(&lidded, &s, omega, 180.0, 0.2).expect("low speed, lid");
+    let without = solve_low_speed(&body(), &s, omega, 180.0, 0.2).expect("low speed");
+    let odd = [true, false, false, false, true, true];
+    for (name, m1, m0) in [
+        ("dA/dU", with.added_mass_d_speed, without.added_mass_d_speed),
+        ("dB/dU", with.damping_d_speed, without.damping_d_speed),
+    ] {
+        let big = m0.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+        let mut diff = 0.0f64;
+        for i in 0..6 {
+            for j in 0..6 {
+                diff = diff.max((m1[i][j] - m0[i][j]).abs());
+                if odd[i] == odd[j] {
+                    assert!(
+                        m1[i][j].abs() < 1e-6 * big,
+                        "{name}[{i}][{j}] = {} with the lid",
+                        m1[i][j]
+                    );
+                }
+            }
+        }
+        println!(
+            "hemisphere {name}: max |lid − no lid| {:.3e} of the largest entry (zero speed: {cost0:.3e})",
+            diff / big
+        );
+        let wl = if name == "dA/dU" {
+            with.added_mass_d_speed_waterline
+        } else {
+            with.damping_d_speed_waterline
+        };
+        let defect = (0..36).fold(0.0f64, |a, n| {
+            let (i, j) = (n / 6, n % 6);
+            a.max((m1[i][j] + m1[j][i] - wl[i][j]).abs())
+        });
+        println!(
+            "hemisphere {name} with the lid: Timman–Newman defect − waterline {:.3e} of the largest entry; [2][0] {:.4} / {:.4}",
+            defect / big,
+            m0[2][0] / big,
+            m1[2][0] / big
+        );
+    }
+}
+
 /// The same on a slender Wigley hull (L = 10 m, B = 1 m, T = 0.625 m), where
 /// the uniform stream nearly follows the hull: the Timman–Newman residual
 /// against its waterline prediction as on the hemisphere (docs/validation/bem.md); the fore–aft
@@ -255,6 +344,52 @@ fn wigley_hull_timman_newman_holds_with_the_double_body_free_surface() {
         assert!(
             tn < 5e-2 * big,
             "{name}: Timman–Newman residual {} of the largest entry",
+            tn / big
+        );
+    }
+}
+
+/// The O(τ) solve with the default irregular-frequency lid (dd18lid,
+/// `SolverSettings::low_speed_lid`) on the Wigley hull of
+/// [`wigley_hull_timman_newman_holds_with_the_double_body_free_surface`] at the
+/// same regular frequency (K L = 4, below the hull's first irregular
+/// frequency): Timman–Newman holds with the lid as without (asserted < 5e-2
+/// of the largest entry, as there; observed 7.3e-3 (A) / 8.3e-3 (B) against
+/// 6.2e-3 / 6.2e-3 without the lid), and ∂A/∂U, ∂B/∂U move by 1.8e-2 / 2.7e-3
+/// of their largest entry with the lid (printed).
+#[test]
+fn wigley_hull_timman_newman_holds_with_the_lid_in_the_o_tau_solve() {
+    use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
+    let half = moorsim_mesh::generators::wigley(10.0, 1.0, 0.625, 24, 6, true).expect("mesh");
+    let quarter = common::quarter(&half);
+    let lid = moorsim_bem::lid::default_lid(&quarter, moorsim_bem::lid::default_panel_size_m(&quarter))
+        .expect("lid");
+    let mut s = spec();
+    for i in 0..3 {
+        s.mass_matrix[i][i] = RHO * 10.0 * 0.625 * 4.0 / 9.0;
+    }
+    s.settings.low_speed_basis_flow = BasisFlow::DoubleBody(FreeSurfaceMesh::default());
+    s.settings.low_speed_lid = true;
+    let mut out = Vec::new();
+    for lid in [None, Some(&lid)] {
+        let b = BemBody::new(&quarter, lid).expect("body");
+        out.push(solve_low_speed(&b, &s, (0.4 * G).sqrt(), 180.0, 0.3).expect("low speed"));
+    }
+    for (name, m0, m1) in [
+        ("dA/dU", out[0].added_mass_d_speed, out[1].added_mass_d_speed),
+        ("dB/dU", out[0].damping_d_speed, out[1].damping_d_speed),
+    ] {
+        let big = m0.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+        let diff = (0..36).fold(0.0f64, |a, i| a.max((m0[i / 6][i % 6] - m1[i / 6][i % 6]).abs()));
+        let tn = timman_newman_residual(&m1);
+        println!(
+            "Wigley lid {name}: max |lid − no lid| {:.4} of the largest entry, Timman–Newman residual with the lid {:.4}",
+            diff / big,
+            tn / big
+        );
+        assert!(
+            tn < 5e-2 * big,
+            "{name}: Timman–Newman residual with the lid {}",
             tn / big
         );
     }

@@ -565,6 +565,45 @@ fn double_body_far_and_near_b1_agree_on_the_fixed_cylinder() {
     assert!((to_aranha - 1.0).abs() < 0.10, "far/Aranha {to_aranha}");
 }
 
+/// The fixed cylinder's double-body B₁ of
+/// [`double_body_far_and_near_b1_agree_on_the_fixed_cylinder`] with the
+/// default irregular-frequency lid in the O(τ) solve (dd18lid), at the same
+/// regular frequency (KR = 1; the first irregular frequency is at KR ≈ 2.4):
+/// far and near with and without the lid (study numbers in
+/// docs/validation/bem.md).
+#[test]
+#[ignore = "study: the lid in the O(τ) solve on the fixed cylinder, seconds"]
+fn double_body_b1_with_the_lid_on_the_fixed_cylinder_study() {
+    use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
+    // DD18LID_CYL=n_θ,n_z,n_r (full circle, sides, bottom rings): the mesh
+    let m: Vec<usize> = dd17j_env("DD18LID_CYL", "32,4,8")
+        .into_iter()
+        .map(|v| v as usize)
+        .collect();
+    let (plain, mut s) = cylinder_case(m[0], m[1], m[2]);
+    let half =
+        moorsim_mesh::generators::vertical_cylinder(1.0, 2.0, m[0], m[1], m[2], false, true).expect("mesh");
+    let quarter = common::quarter(&half);
+    let lid = moorsim_bem::lid::default_lid(&quarter, moorsim_bem::lid::default_panel_size_m(&quarter))
+        .expect("lid");
+    let lidded = BemBody::new(&quarter, Some(&lid)).expect("body with lid");
+    s.settings.low_speed_basis_flow = BasisFlow::DoubleBody(FreeSurfaceMesh::default());
+    s.settings.low_speed_lid = true;
+    let omega = G.sqrt();
+    for (name, b) in [("no lid", &plain), ("lid", &lidded)] {
+        let far = wave_drift_damping_far(b, &s, omega, 180.0, 0.05, &surface(2.5, 3.0)).expect("far");
+        let near = wave_drift_damping(b, &s, omega, 180.0, 0.05).expect("near");
+        println!(
+            "cylinder {m:?} {name}: B1 far {:.5e} near {:.5e} near/far {:.4}; mean drift (±U) far {:.5e} near {:.5e}",
+            far.b1[0],
+            near.b1[0],
+            near.b1[0] / far.b1[0],
+            0.5 * (far.drift_minus[0] + far.drift_plus[0]),
+            0.5 * (near.drift_minus[0] + near.drift_plus[0])
+        );
+    }
+}
+
 /// Study (issue 17, dd18t): the thesis tanker's B₁ with the double-body flow
 /// (`BasisFlow::DoubleBody`) by the far field (momentum flux through the
 /// control cylinder of [`thesis_tanker_far_field_b1_report`]) and the near
@@ -580,7 +619,14 @@ fn double_body_far_and_near_b1_agree_on_the_fixed_cylinder() {
 fn thesis_tanker_double_body_far_and_near_b1_study() {
     use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
     let mesh = dd17j_env("DD18T_MESH", "36,8");
-    let (b, s, _) = crate::forward_speed::tanker_case(mesh[0] as usize, mesh[1] as usize);
+    let (b, mut s, _) = crate::forward_speed::tanker_case(mesh[0] as usize, mesh[1] as usize);
+    // DD18T_LID=1: the default lid in the O(τ) solve (dd18lid, a study option)
+    let b = if dd17j_env("DD18T_LID", "0")[0] > 0.0 {
+        s.settings.low_speed_lid = true;
+        tanker_with_lid(mesh[0] as usize, mesh[1] as usize)
+    } else {
+        b
+    };
     let c = dd17j_env("DD18T_CS", "200,150,96,24");
     let cs = ControlSurface {
         radius_m: c[0],
@@ -629,6 +675,20 @@ fn thesis_tanker_double_body_far_and_near_b1_study() {
     }
 }
 
+/// The hull of [`crate::forward_speed::tanker_case`] with the default lid of
+/// panels 310 m / `along` ([`thesis_tanker_irregular_frequency_study`]).
+fn tanker_with_lid(along: usize, girth: usize) -> BemBody {
+    let csv = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/data/wichers-tanker-offsets.csv"
+    ))
+    .expect("body plan");
+    let table = moorsim_mesh::OffsetTable::from_csv(&csv, "tanker").expect("offsets");
+    let half = moorsim_mesh::generators::offsets_hull(&table, along, girth, true).expect("mesh");
+    let lid = moorsim_bem::lid::default_lid(&half, 310.0 / along as f64).expect("lid");
+    BemBody::new(&half, Some(&lid)).expect("body with lid")
+}
+
 /// Study (issue 17, dd18t): the thesis tanker's irregular frequencies. The
 /// O(τ) solve has no lid, and the interior Dirichlet problem of a box
 /// L × B × T = 310 × 47.17 × 18.9 m has its (m, 1) eigenfrequencies at
@@ -643,15 +703,7 @@ fn thesis_tanker_irregular_frequency_study() {
     let mesh = dd17j_env("DD18T_MESH", "36,8");
     let (along, girth) = (mesh[0] as usize, mesh[1] as usize);
     let (plain, s, _) = crate::forward_speed::tanker_case(along, girth);
-    let csv = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/data/wichers-tanker-offsets.csv"
-    ))
-    .expect("body plan");
-    let table = moorsim_mesh::OffsetTable::from_csv(&csv, "tanker").expect("offsets");
-    let half = moorsim_mesh::generators::offsets_hull(&table, along, girth, true).expect("mesh");
-    let lid = moorsim_bem::lid::default_lid(&half, 310.0 / along as f64).expect("lid");
-    let lidded = BemBody::new(&half, Some(&lid)).expect("body with lid");
+    let lidded = tanker_with_lid(along, girth);
     for w in dd17j_env("DD18T_W", "0.80,0.85,0.87,0.88,0.89,0.92,0.974") {
         for (name, b) in [("no lid", &plain), ("lid", &lidded)] {
             let r = moorsim_bem::solve_frequency(b, &s, w).expect("solve");

@@ -36,7 +36,11 @@
 //! (2ω_eρ/g) Im L_kj, ∂b_kj/∂U + ∂b_jk/∂U = (2ω_e²ρ/g) Re L_kj with the
 //! waterline integral L_kj = ∮φ₀_kφ₀_j ν₁ dl of the uniform-stream free-surface
 //! condition (the stream crosses the waterline; the double-body flow, not
-//! done, removes it). Checks: U = 0 is the zero-speed solution exactly;
+//! done, removes it). With the irregular-frequency lid (the study option
+//! `SolverSettings::low_speed_lid`) σ₁'s lid rows carry the O(τ) interior
+//! condition: ∂/∂n of the σ₁ field = −∂/∂n of the G₁ part (and the sheet's
+//! φ_F) on the lid's interior side, no m-term (docs/theory/bem.md §7).
+//! Checks: U = 0 is the zero-speed solution exactly;
 //! fore–aft symmetry; the Timman–Newman defect equals the waterline integral
 //! (docs/theory/bem.md §7, docs/validation/bem.md).
 
@@ -53,6 +57,7 @@ use crate::analysis::AnalysisSpec;
 use crate::body::BemBody;
 use crate::solver::{
     FieldSolution, Formulation, FreeSurface, assemble, gauss_points_2x2, potential_at_points, solve,
+    solve_with_lid_rows,
 };
 
 const ZERO: C = C::new(0.0, 0.0);
@@ -106,10 +111,10 @@ fn check_inputs(body: &BemBody, spec: &AnalysisSpec, omega0: f64, speed: f64) ->
             "the low-speed (O(τ)) solution is implemented for deep water only (Wichers' case); set the depth to infinite",
         ));
     }
-    if body.n_lid > 0 {
+    if body.n_lid > 0 && !spec.settings.low_speed_lid {
         return Err(Error::invalid(
             "lid",
-            "the low-speed (O(τ)) solution does not support the irregular-frequency lid; solve without the lid",
+            "the low-speed (O(τ)) solution with the irregular-frequency lid is a study option (settings.low_speed_lid, not validated: docs/theory/bem.md §7); solve without the lid",
         ));
     }
     if spec.settings.formulation != Formulation::Source {
@@ -133,11 +138,14 @@ pub fn encounter_frequency(omega0: f64, speed_m_s: f64, heading_deg: f64, g: f64
     omega0 - omega0 * omega0 / g * speed_m_s * heading_deg.to_radians().cos()
 }
 
-/// The G₁ contributions −(1/4π)∫σ₀G₁ and its gradient at every body centroid,
-/// per problem (indexed by full element; lid rows zero). The centroids of the
-/// images are the images of the stored ones ([`g1_at_image_points`]).
+/// The G₁ contributions −(1/4π)∫σ₀G₁ and its gradient at every centroid, hull
+/// and lid (the lid rows' O(τ) right-hand side), per problem (indexed by full
+/// element). The centroids of the images are the images of the stored ones
+/// ([`g1_at_image_points`]).
 fn g1_fields(body: &BemBody, k_e: f64, near: f64, sigma0: &[Vec<C>]) -> Vec<Vec<(C, [C; 3])>> {
-    let points: Vec<[f64; 3]> = (0..body.n_body).map(|e| body.elements[e].flat.centroid).collect();
+    let points: Vec<[f64; 3]> = (0..body.n_elements())
+        .map(|e| body.elements[e].flat.centroid)
+        .collect();
     let at = g1_at_image_points(body, k_e, near, &points, sigma0);
     let (nf, ne) = (body.elements.len(), body.n_elements());
     (0..sigma0.len())
@@ -174,12 +182,12 @@ pub(crate) fn g1_at_points(
 }
 
 /// The G₁ kernel −(1/4π)G₁ and its gradient from the field point `x` to
-/// every body element (full index; zero for the lid), 2×2 Gauss on source
+/// every source element, hull and lid (full index), 2×2 Gauss on source
 /// panels within `near` radii of `x`, centroid beyond.
 fn g1_kernel_row(body: &BemBody, k_e: f64, near: f64, x: [f64; 3]) -> Vec<(C, [C; 3])> {
     let c = -1.0 / (4.0 * std::f64::consts::PI);
     let mut row = vec![(ZERO, [ZERO; 3]); body.elements.len()];
-    for j in body.body_indices() {
+    for j in 0..body.elements.len() {
         let p = &body.elements[j].flat;
         let r = [x[0] - p.centroid[0], x[1] - p.centroid[1], x[2] + p.centroid[2]];
         let d = crate::solver::dot3(r, r).sqrt();
@@ -333,6 +341,9 @@ fn m_hat(n: [f64; 3]) -> [f64; 6] {
 /// The double-body flow of `body` when the basis flow asks for it: it does
 /// not depend on the frequency, heading or speed (per unit speed), so a
 /// table computes it once and passes it to [`solve_low_speed_with_flow`].
+/// A lid is not a boundary of the steady flow (it lies inside the hull, and
+/// the steady Neumann problem has no irregular frequencies): the flow is
+/// solved on the hull alone and its lid entries are zero ([`with_lid_zeros`]).
 pub(crate) fn basis_flow(
     body: &BemBody,
     basis: BasisFlow,
@@ -340,26 +351,53 @@ pub(crate) fn basis_flow(
 ) -> Result<Option<DoubleBodyFlow>> {
     match basis {
         BasisFlow::Uniform => Ok(None),
+        BasisFlow::DoubleBodyHullTerms | BasisFlow::DoubleBody(_) if body.n_lid > 0 => {
+            let flow = double_body_flow(&body.hull_only(), near_field_ratio)?;
+            Ok(Some(with_lid_zeros(body, flow)))
+        }
         BasisFlow::DoubleBodyHullTerms | BasisFlow::DoubleBody(_) => {
             double_body_flow(body, near_field_ratio).map(Some)
         }
     }
 }
 
-/// The m-terms per unit speed at every element (full index) of the basis
-/// flow: the uniform stream's [`m_hat`] (no flow), or the double-body flow's
-/// ([`super::double_body::DoubleBodyFlow::m_terms`]).
-fn m_terms_per_element(body: &BemBody, flow: Option<&DoubleBodyFlow>) -> Vec<[f64; 6]> {
-    match flow {
-        None => body.elements.iter().map(|el| m_hat(el.flat.normal)).collect(),
-        Some(flow) => (0..body.elements.len()).map(|i| flow.m_terms(body, i)).collect(),
+/// The hull's double-body flow `flow` (indexed by the hull's full elements)
+/// indexed by the full elements of `body`, zero on its lid panels (σ̄ = 0
+/// there; their velocity and Hessian, unused, zero).
+fn with_lid_zeros(body: &BemBody, flow: DoubleBodyFlow) -> DoubleBodyFlow {
+    let (ne, nb) = (body.n_elements(), body.n_body);
+    let hull = |e: usize| (e % ne < nb).then(|| (e / ne) * nb + e % ne);
+    let n = body.elements.len();
+    DoubleBodyFlow {
+        sigma: (0..n).map(|e| hull(e).map_or(0.0, |h| flow.sigma[h])).collect(),
+        disturbance_velocity: (0..n)
+            .map(|e| hull(e).map_or([0.0; 3], |h| flow.disturbance_velocity[h]))
+            .collect(),
+        hessian: (0..n)
+            .map(|e| hull(e).map_or([[0.0; 3]; 3], |h| flow.hessian[h]))
+            .collect(),
     }
 }
 
-/// Adds the free-surface sheet's φ_F and ∇φ_F at every body centroid (full
-/// index) to the G₁ fields `g1[problem][element]`: both are the O(τ) parts of
-/// σ₀ not carried by σ₁, and enter the right-hand side, the potential and the
-/// velocity the same way.
+/// The m-terms per unit speed at every element (full index) of the basis
+/// flow: the uniform stream's [`m_hat`] (no flow), or the double-body flow's
+/// ([`super::double_body::DoubleBodyFlow::m_terms`]); zero on the lid, which
+/// is no wall of the steady flow.
+fn m_terms_per_element(body: &BemBody, flow: Option<&DoubleBodyFlow>) -> Vec<[f64; 6]> {
+    let ne = body.n_elements();
+    (0..body.elements.len())
+        .map(|i| match flow {
+            _ if i % ne >= body.n_body => [0.0; 6],
+            None => m_hat(body.elements[i].flat.normal),
+            Some(flow) => flow.m_terms(body, i),
+        })
+        .collect()
+}
+
+/// Adds the free-surface sheet's φ_F and ∇φ_F at every centroid, hull and
+/// lid (full index), to the G₁ fields `g1[problem][element]`: both are the
+/// O(τ) parts of σ₀ not carried by σ₁, and enter the right-hand side (the
+/// lid rows' too), the potential and the velocity the same way.
 fn add_forcing(
     body: &BemBody,
     fs: FreeSurface,
@@ -370,12 +408,10 @@ fn add_forcing(
     let points: Vec<[f64; 3]> = body.elements.iter().map(|e| e.flat.centroid).collect();
     let sheet = forcing.field_at(fs, settings, &points);
     for (gp, sp) in g1.iter_mut().zip(sheet) {
-        for (e, (a, b)) in gp.iter_mut().zip(sp).enumerate() {
-            if e % body.n_elements() < body.n_body {
-                a.0 += b.0;
-                for c in 0..3 {
-                    a.1[c] += b.1[c];
-                }
+        for (a, b) in gp.iter_mut().zip(sp) {
+            a.0 += b.0;
+            for c in 0..3 {
+                a.1[c] += b.1[c];
             }
         }
     }
@@ -583,7 +619,7 @@ pub(crate) fn solve_low_speed_with_flow(
         _ => None,
     };
     let rhs1 = first_order_rhs(body, k_e, &m, &g1);
-    let sol1 = solve(body, &inf, &rhs1)?;
+    let sol1 = solve_with_lid_rows(body, &inf, &rhs1)?;
     let (u0, u1) = (velocity_of(&sol0)?, velocity_of(&sol1)?);
     let np = rhs0.len();
     // the O(τ) part of problem p: the m-term solution (radiation) + the G₁ part

@@ -200,9 +200,10 @@ pub struct SolverSettings {
     /// [`DEFAULT_COMPRESSION_MIN_UNKNOWNS`] elements per parity up (below it dense).
     pub compression: Option<Compression>,
     /// The basis flow of the low-speed O(τ) problem
-    /// ([`crate::forward_speed::BasisFlow`]): the uniform stream (default,
-    /// Wichers §2.6) or the double-body flow's hull terms (a study option,
-    /// not validated: docs/theory/bem.md §7).
+    /// ([`crate::forward_speed::BasisFlow`]): the double-body flow with the
+    /// default free-surface mesh (default), the uniform stream (Wichers
+    /// §2.6), or the double-body flow's hull terms alone (a study option):
+    /// docs/theory/bem.md §7.
     pub low_speed_basis_flow: crate::forward_speed::BasisFlow,
     /// Let the low-speed O(τ) solve take a body with the irregular-frequency
     /// lid (its rows carry the O(τ) interior condition, docs/theory/bem.md
@@ -317,7 +318,7 @@ impl Default for SolverSettings {
                 min_unknowns: DEFAULT_COMPRESSION_MIN_UNKNOWNS,
                 ..Compression::default()
             }),
-            low_speed_basis_flow: crate::forward_speed::BasisFlow::Uniform,
+            low_speed_basis_flow: crate::forward_speed::BasisFlow::default(),
             low_speed_lid: false,
         }
     }

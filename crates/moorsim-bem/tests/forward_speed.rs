@@ -69,7 +69,16 @@ pub(crate) fn spec() -> AnalysisSpec {
         far_field_drift: false,
         near_field_drift: false,
         limits: false,
-        settings: SolverSettings::default(),
+        // The uniform stream, not the library's default double-body flow: the
+        // tests built on this spec check the uniform-stream model's own
+        // properties (its waterline Timman–Newman defect, exact mirror
+        // symmetries to 1e-6, which the double body's compressed sheet meets
+        // only to its field tolerance, 1.4e-5 observed); the double-body
+        // tests set their basis flow explicitly.
+        settings: SolverSettings {
+            low_speed_basis_flow: moorsim_bem::forward_speed::BasisFlow::Uniform,
+            ..SolverSettings::default()
+        },
     }
 }
 

@@ -158,7 +158,7 @@ fn drift_damping_basis_flow_errors_name_the_key() {
             CASE.replace("[analysis.bem]", &format!("{speed}\ndrift_damping_basis_flow = \"double-body\"")),
             [
                 "analysis.bem.drift_damping_basis_flow",
-                "`double-body`: use \"uniform\" (the default) or \"double_body\"",
+                "`double-body`: use \"double_body\" (the default) or \"uniform\"",
             ],
         ),
         (
@@ -179,7 +179,10 @@ fn drift_damping_basis_flow_errors_name_the_key() {
         ),
         (
             "mesh-uniform",
-            CASE.replace("[analysis.bem]", &format!("{speed}\nfree_surface_ring_growth = 1.1")),
+            CASE.replace(
+                "[analysis.bem]",
+                &format!("{speed}\ndrift_damping_basis_flow = \"uniform\"\nfree_surface_ring_growth = 1.1"),
+            ),
             [
                 "analysis.bem.free_surface_ring_growth",
                 "drift_damping_basis_flow = \"double_body\"",

@@ -51,6 +51,11 @@ fn case(drift_extra: &str, with_bem: bool) -> String {
     bem.insert("irregular_frequency_removal".into(), false.into());
     bem.remove("lid_panel_size_m");
     bem.insert("drift_damping_speed_m_s".into(), 0.5.into());
+    // the uniform stream: 140 O(τ) solves here (5 headings, 7 ω, surge and sway),
+    // a mapping test whose reference (the hand integral of the database's own
+    // tables) does not depend on the basis flow; the double body's sheet would
+    // cost ≈ 5× more
+    bem.insert("drift_damping_basis_flow".into(), "uniform".into());
     let dofs = vec![toml::Value::from("surge"), toml::Value::from("sway")];
     bem.insert("drift_damping_velocity_dofs".into(), dofs.into());
     if !with_bem {

@@ -237,7 +237,8 @@ record_duration_s = 3600.0
 
 /// `[analysis.bem] drift_damping_speed_m_s` computes the wave drift damping
 /// by the low-speed panel method (issue 17) into the database
-/// (`wave_drift_damping`, method "panel_low_speed"), and the surge analysis
+/// (`wave_drift_damping`, method "panel_low_speed_double_body": the default
+/// basis flow), and the surge analysis
 /// of the same case uses it (the database's damping, not Aranha's). Session
 /// 10 tried a box barge, whose spectral mean B̄₁ is negative by physics
 /// (past its heave/pitch drift peak, docs/validation/bem.md), which the
@@ -275,11 +276,11 @@ fn a_computed_wave_drift_damping_feeds_the_surge_analysis() {
     let db: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("spectrum-1/hydrodb.json")).unwrap()).unwrap();
     let b1 = &db["wave_drift_damping"][0];
-    assert_eq!(b1["method"], "panel_low_speed", "{b1}");
+    assert_eq!(b1["method"], "panel_low_speed_double_body", "{b1}");
     // the default basis flow, recorded in the summary (dd18c)
     let t = &lc["bem"]["wave_drift_damping"];
-    assert_eq!(t["basis_flow"], "uniform", "{t}");
-    assert!(t.get("free_surface_mesh").is_none(), "{t}");
+    assert_eq!(t["basis_flow"], "double_body", "{t}");
+    assert!(t.get("free_surface_mesh").is_some(), "{t}");
     let w: Vec<f64> = db["omega_rad_s"]
         .as_array()
         .unwrap()

@@ -41,10 +41,11 @@ use crate::body::BemBody;
 use crate::rankine::{FlatPanel, cross, dot, sub};
 
 /// The basis flow of the O(τ) problem (docs/theory/bem.md §7).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum BasisFlow {
-    /// The uniform stream −U x̂ (φ̄ = 0; Wichers §2.6): the default.
-    #[default]
+    /// The uniform stream −U x̂ (φ̄ = 0; Wichers §2.6): the steady disturbance
+    /// neglected; B₁ 0.15–0.35 of Table 5.1 on the thesis tanker and
+    /// Timman–Newman broken at the waterline (docs/theory/bem.md §7).
     Uniform,
     /// The double-body flow −Ux + φ̄ ([`DoubleBodyFlow`]) in the hull terms
     /// alone (m-terms and the convective pressure; session 13): the part of
@@ -54,13 +55,19 @@ pub enum BasisFlow {
     /// condition: the forcing −2iω∇φ̄·∇φ + iωφ̄_zzφ of A.25 as a source sheet
     /// on the free-surface mesh given ([`super::free_surface_forcing`]), and
     /// the steady velocity W in the near field's ζ_r and III and in the
-    /// control surface's ζ̂ and flux (dd18w). The consistent O(U) model and
-    /// the recommended one for B₁: near and far field agree on the fixed
-    /// cylinder and on the thesis tanker, Timman–Newman holds, Table 4.1's σ
-    /// within −1 … +10 % of the thesis' (uniform stream +6 … +24 %); 4.8–6×
-    /// a zero-speed frequency per O(τ) solve on the tanker, so not yet the
-    /// default (docs/theory/bem.md §7, docs/validation/bem.md).
+    /// control surface's ζ̂ and flux (dd18w). The default (with the default
+    /// mesh): the consistent O(U) model, near and far field agree on the
+    /// fixed cylinder and on the thesis tanker, Timman–Newman holds, Table
+    /// 4.1's σ within −1 … +10 % of the thesis' (uniform stream +6 … +24 %);
+    /// 4.8–6× a zero-speed frequency per O(τ) solve on the tanker
+    /// (docs/theory/bem.md §7, docs/validation/bem.md).
     DoubleBody(super::free_surface_forcing::FreeSurfaceMesh),
+}
+
+impl Default for BasisFlow {
+    fn default() -> Self {
+        BasisFlow::DoubleBody(super::free_surface_forcing::FreeSurfaceMesh::default())
+    }
 }
 
 /// The double-body flow on the body's panels, per unit speed (module docs).

@@ -315,7 +315,7 @@ fn drift_damping_velocity_dofs(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Re
 }
 
 /// The accepted values of `drift_damping_basis_flow`.
-const BASIS_FLOWS: &str = "\"uniform\" (the default) or \"double_body\"";
+const BASIS_FLOWS: &str = "\"double_body\" (the default) or \"uniform\"";
 
 /// `drift_damping_basis_flow` and the free-surface mesh keys, checked:
 /// the library's [`BasisFlow`] (default uniform), the mesh keys only with
@@ -348,6 +348,11 @@ fn drift_damping_basis_flow(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Resul
             "needs analysis.bem.drift_damping_speed_m_s (the speed step of the wave drift damping)"
         ));
     }
+    // no key: the library's default basis flow
+    let name = name.or(match SolverSettings::default().low_speed_basis_flow {
+        BasisFlow::DoubleBody(_) => Some("double_body"),
+        _ => Some("uniform"),
+    });
     match name {
         None | Some("uniform") => {
             if let Some(k) = given_mesh_key {

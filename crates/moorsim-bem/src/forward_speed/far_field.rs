@@ -130,7 +130,8 @@ fn check_surface(body: &BemBody, cs: &ControlSurface) -> Result<()> {
 /// may be negative or zero) in waves of fluid-frame frequency `omega_rad_s`
 /// towards `heading_deg`, by the momentum flux through the control surface
 /// `cs` in the moving frame (module docs). Deep water, source formulation,
-/// no lid (as [`super::solve_low_speed`]).
+/// no lid unless `SolverSettings::low_speed_lid` (a study option, as for
+/// [`super::solve_low_speed`]: docs/theory/bem.md §7).
 pub fn mean_drift_low_speed_far(
     body: &BemBody,
     spec: &AnalysisSpec,

@@ -70,9 +70,22 @@ impl OutputDir {
         if tmp_path.exists() && is_marked(&tmp_path) {
             std::fs::remove_dir_all(&tmp_path).ok();
         }
-        std::fs::create_dir(&tmp_path)
-            .with_context(|| format!("cannot create the temporary output folder {}", tmp_path.display()))?;
+        // Registered for the clean-up before it is created, so that a signal
+        // right after the creation cannot leave it behind; a folder of that
+        // name that is still there is not this run's (unmarked): no register.
+        if tmp_path.exists() {
+            bail!(
+                "cannot create the temporary output folder {}: a folder of that name exists and was not written by moorsim",
+                tmp_path.display()
+            );
+        }
         signals::register(&tmp_path);
+        if let Err(e) = std::fs::create_dir(&tmp_path) {
+            signals::unregister(&tmp_path);
+            return Err(e).with_context(|| {
+                format!("cannot create the temporary output folder {}", tmp_path.display())
+            });
+        }
         std::fs::write(tmp_path.join(MARKER_FILE), marker_text())
             .with_context(|| format!("cannot write {}", tmp_path.join(MARKER_FILE).display()))?;
         Ok(OutputDir {

@@ -30,8 +30,11 @@ pub fn unregister(path: &Path) {
 fn on_signal() {
     let paths = ACTIVE.lock().map(|a| a.clone()).unwrap_or_default();
     for path in &paths {
-        // The run may still be writing into the folder: retry a few times.
-        for _ in 0..5 {
+        // The run may still be writing into the folder: retry for a while.
+        for attempt in 0..50 {
+            if attempt > 0 {
+                std::thread::sleep(std::time::Duration::from_millis(10));
+            }
             let removed = if path.is_dir() {
                 std::fs::remove_dir_all(path)
             } else {

@@ -349,12 +349,8 @@ fn drift_damping_basis_flow(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Resul
         ));
     }
     // no key: the library's default basis flow
-    let name = name.or(match SolverSettings::default().low_speed_basis_flow {
-        BasisFlow::DoubleBody(_) => Some("double_body"),
-        _ => Some("uniform"),
-    });
-    match name {
-        None | Some("uniform") => {
+    match name.unwrap_or(basis_flow_name(SolverSettings::default().low_speed_basis_flow)) {
+        "uniform" => {
             if let Some(k) = given_mesh_key {
                 bail!(case.key_error(
                     lc,
@@ -364,8 +360,8 @@ fn drift_damping_basis_flow(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Resul
             }
             Ok(BasisFlow::Uniform)
         }
-        Some("double_body") => Ok(BasisFlow::DoubleBody(free_surface_mesh(case, lc, spec)?)),
-        Some(other) => bail!(case.key_error(
+        "double_body" => Ok(BasisFlow::DoubleBody(free_surface_mesh(case, lc, spec)?)),
+        other => bail!(case.key_error(
             lc,
             key,
             format!("unknown basis flow `{other}`: use {BASIS_FLOWS}")
@@ -434,17 +430,22 @@ pub(crate) fn low_speed_method(basis: BasisFlow) -> &'static str {
     }
 }
 
+/// The key value of a basis flow (`drift_damping_basis_flow`; the hull
+/// terms alone are a library study option with no key).
+fn basis_flow_name(basis: BasisFlow) -> &'static str {
+    match basis {
+        BasisFlow::Uniform => "uniform",
+        BasisFlow::DoubleBodyHullTerms => "double_body_hull_terms",
+        BasisFlow::DoubleBody(_) => "double_body",
+    }
+}
+
 /// The summary's record of the basis flow: its key value and, for the
 /// double-body flow, the free-surface mesh used (no key otherwise: the
 /// summary holds no nulls there).
 fn basis_flow_summary(basis: BasisFlow) -> Map<String, Value> {
     let mut m = Map::new();
-    let name = match basis {
-        BasisFlow::Uniform => "uniform",
-        BasisFlow::DoubleBodyHullTerms => "double_body_hull_terms",
-        BasisFlow::DoubleBody(_) => "double_body",
-    };
-    m.insert("basis_flow".into(), json!(name));
+    m.insert("basis_flow".into(), json!(basis_flow_name(basis)));
     if let BasisFlow::DoubleBody(f) = basis {
         m.insert(
             "free_surface_mesh".into(),

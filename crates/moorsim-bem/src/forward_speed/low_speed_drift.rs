@@ -335,7 +335,7 @@ fn stream_direction(flow: Option<&DoubleBodyFlow>, i: usize) -> ([f64; 3], f64) 
         None => ([1.0, 0.0, 0.0], 1.0),
         Some(fl) => {
             let w = fl.steady_velocity(i);
-            let s = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
+            let s = crate::rankine::norm(w);
             if s > 0.0 {
                 ([-w[0] / s, -w[1] / s, -w[2] / s], s)
             } else {
@@ -402,21 +402,24 @@ fn convective_motion_term(
             xi[1] + xi[5] * x[0] - xi[3] * x[2],
             xi[2] + xi[3] * x[1] - xi[4] * x[0],
         ];
-        let total_velocity = |c: usize| -> C {
-            gi[c]
-                + field.velocity0[6][i][c]
-                + (0..6)
-                    .map(|j| C::new(0.0, we) * xi[j] * field.velocity0[j][i][c])
-                    .sum::<C>()
-        };
+        // the total zero-order velocity at the centroid, for (∇W)∇φ (once per element)
+        let total_velocity: Option<[C; 3]> = flow.map(|_| {
+            std::array::from_fn(|c| {
+                gi[c]
+                    + field.velocity0[6][i][c]
+                    + (0..6)
+                        .map(|j| C::new(0.0, we) * xi[j] * field.velocity0[j][i][c])
+                        .sum::<C>()
+            })
+        });
         let s: f64 = (0..3)
             .map(|c| {
                 let mut dd = gi[c] * ikc
                     + dgrad(6, c)
                     + (0..6).map(|j| C::new(0.0, we) * xi[j] * dgrad(j, c)).sum::<C>();
-                if let Some(fl) = flow {
+                if let (Some(fl), Some(v)) = (flow, total_velocity) {
                     let h = fl.hessian[i][c];
-                    dd = dd * speed - (0..3).map(|d| total_velocity(d) * h[d]).sum::<C>();
+                    dd = dd * speed - (0..3).map(|d| v[d] * h[d]).sum::<C>();
                 }
                 (motion[c] * dd.conj()).re
             })

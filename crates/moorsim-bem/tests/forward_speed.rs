@@ -616,8 +616,13 @@ fn wigley_timman_newman(basis: moorsim_bem::forward_speed::BasisFlow) {
 /// waterplane stiffness (A_wp = 2BL/3, I_yy = BL³/30, I_xx = 4B³L/105) and the
 /// centre of gravity at the centre of buoyancy (z_B = −3T/8).
 pub(crate) fn wigley_case() -> (BemBody, AnalysisSpec) {
+    wigley_case_on_mesh(32, 8)
+}
+
+/// [`wigley_case`] on `along` × `girth` panels per half (a mesh study).
+pub(crate) fn wigley_case_on_mesh(along: usize, girth: usize) -> (BemBody, AnalysisSpec) {
     let (l, bm, t) = (10.0, 1.0, 0.625);
-    let half = moorsim_mesh::generators::wigley(l, bm, t, 32, 8, true).expect("mesh");
+    let half = moorsim_mesh::generators::wigley(l, bm, t, along, girth, true).expect("mesh");
     let b = BemBody::new(&common::quarter(&half), None).expect("body");
     let mass = RHO * 4.0 / 9.0 * l * bm * t;
     let mut s = spec();

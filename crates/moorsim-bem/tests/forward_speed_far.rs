@@ -598,6 +598,37 @@ fn double_body_far_and_near_b1_agree_on_the_fixed_cylinder() {
     }
 }
 
+/// The free Wigley hull (L = 10 m, 32 × 8 per half, soft horizontal springs,
+/// head seas) with the double-body basis flow: B₁ by the near field and by the
+/// far field agree at kL = 5 and 8. The far field's O(τ) potentials at the
+/// control surface are those of an expansion in τ that holds for
+/// τK_eR ≪ 1 (the ring waves' wave number to first order), so its B₁ from
+/// ±U falls as ≈ c(τK_eR)²: at ±0.1 m/s (τK_eR = 0.07 / 0.15 at R = 6.5 m)
+/// near/far was 1.105 / 0.998, at ±0.0125 m/s (τK_eR = 0.009 / 0.019) it is
+/// 0.992 / 0.986 on this mesh and 1.003 / 0.994 on 48 × 12 (the near field
+/// moves < 2 % over the steps; `wigley_double_body_far_and_near_b1_mesh_study`,
+/// docs/validation/bem.md). Tolerance 3 %: twice the coarse mesh's difference
+/// of the two integrations, which falls with the mesh. An independent check
+/// of the O(U) motion terms of both (the fixed cylinder above has none).
+#[test]
+fn double_body_far_and_near_b1_agree_on_the_free_wigley_hull() {
+    use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
+    let (b, mut s) = wigley_case();
+    s.settings.low_speed_basis_flow = BasisFlow::DoubleBody(FreeSurfaceMesh::default());
+    for kl in [5.0, 8.0] {
+        let omega = (kl / 10.0 * G).sqrt();
+        let far = wave_drift_damping_far(&b, &s, omega, 180.0, 0.0125, &surface(6.5, 4.0)).expect("far");
+        let near = wave_drift_damping(&b, &s, omega, 180.0, 0.0125).expect("near");
+        let rel = near.b1[0] / far.b1[0];
+        println!(
+            "kL {kl}: B1 far {:.4e} near {:.4e}: near/far {rel:.4}",
+            far.b1[0], near.b1[0]
+        );
+        assert!(far.b1[0] > 0.0, "kL {kl}: far B1 {}", far.b1[0]);
+        assert!((rel - 1.0).abs() < 0.03, "kL {kl}: near/far {rel}");
+    }
+}
+
 /// The fixed cylinder's double-body B₁ of
 /// [`double_body_far_and_near_b1_agree_on_the_fixed_cylinder`] with the
 /// default irregular-frequency lid in the O(τ) solve (dd18lid), at the same
@@ -807,5 +838,53 @@ fn steady_second_order_b1_study() {
         for kl in [5.0, 8.0] {
             run("Wigley", &b, &s, (kl / 10.0 * G).sqrt());
         }
+    }
+}
+
+/// Study (issue 17, session 17): the free Wigley hull's double-body B₁ far and
+/// near over hull meshes and speed steps — the near field's excess over the
+/// far field in surge at kL = 5 (1.105 on 32 × 8 at ±0.1 m/s) is the far
+/// field's step, not the mesh ([`double_body_far_and_near_b1_agree_on_the_free_wigley_hull`];
+/// docs/validation/bem.md). `DD20W_MESH=32,8,48,12` (pairs along, girth per half; `0` none),
+/// `DD20W_KL=5,8`, `DD20W_U=0.1` (m/s), S at R = 6.5 m, D = 4 m. Run with
+/// `--ignored --nocapture`.
+#[test]
+#[ignore = "study: the Wigley hull's far and near B₁ over meshes, minutes"]
+fn wigley_double_body_far_and_near_b1_mesh_study() {
+    use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
+    let meshes = dd17j_env("DD20W_MESH", "32,8,48,12");
+    let u = dd17j_env("DD20W_U", "0.1")[0];
+    for m in meshes.chunks_exact(2) {
+        let (b, mut s) = crate::forward_speed::wigley_case_on_mesh(m[0] as usize, m[1] as usize);
+        s.far_field_drift = true;
+        s.settings.low_speed_basis_flow = BasisFlow::DoubleBody(FreeSurfaceMesh::default());
+        for kl in dd17j_env("DD20W_KL", "5,8") {
+            let omega = (kl / 10.0 * G).sqrt();
+            let far = wave_drift_damping_far(&b, &s, omega, 180.0, u, &surface(6.5, 4.0)).expect("far");
+            let near = wave_drift_damping(&b, &s, omega, 180.0, u).expect("near");
+            println!(
+                "Wigley {} × {} kL = {kl} U ±{u}: B1 far {:.4e} near {:.4e} (near/far {:.3}, near − far {:.1})",
+                m[0],
+                m[1],
+                far.b1[0],
+                near.b1[0],
+                near.b1[0] / far.b1[0],
+                near.b1[0] - far.b1[0]
+            );
+        }
+    }
+    // DD20W_HEMISPHERE=1: the floating hemisphere of [`hemisphere_case`] at
+    // KR = 1 at the same step, S at R = 2.5 m
+    if dd17j_env("DD20W_HEMISPHERE", "0")[0] > 0.0 {
+        let (b, mut s) = hemisphere_case();
+        s.settings.low_speed_basis_flow = BasisFlow::DoubleBody(FreeSurfaceMesh::default());
+        let far = wave_drift_damping_far(&b, &s, G.sqrt(), 180.0, u, &surface(2.5, 3.0)).expect("far");
+        let near = wave_drift_damping(&b, &s, G.sqrt(), 180.0, u).expect("near");
+        println!(
+            "hemisphere KR = 1 U ±{u}: B1 far {:.4e} near {:.4e} (near/far {:.3})",
+            far.b1[0],
+            near.b1[0],
+            near.b1[0] / far.b1[0]
+        );
     }
 }

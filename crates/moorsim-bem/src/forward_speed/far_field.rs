@@ -253,6 +253,12 @@ pub(crate) fn momentum_flux(
 /// B₁ = −(F̄(+U) − F̄(−U))/(2U) of one heading and fluid-frame frequency from
 /// the far field [`mean_drift_low_speed_far`] (components 0 and 1; the
 /// others NaN), `speed_m_s` > 0 the step, as [`super::wave_drift_damping`].
+///
+/// The step must keep τK_eR ≪ 1 at the control surface (τ = Uω_e/g, R its
+/// radius): the O(τ) potentials there are an expansion in τK_eR, and this B₁
+/// falls as ≈ c(τK_eR)² — take τK_eR ≲ 0.02 (on the Wigley hull ±0.1 m/s at
+/// τK_eR = 0.07 put it 10 % below the near field, ±0.0125 m/s within 1 %;
+/// docs/theory/bem.md §7). The near field's B₁ barely depends on the step.
 pub fn wave_drift_damping_far(
     body: &BemBody,
     spec: &AnalysisSpec,

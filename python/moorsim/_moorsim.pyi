@@ -92,8 +92,9 @@ class HydroDb:
     diffraction: C128 | None
     rao: C128 | None
     mean_drift: dict[str, F64]
+    wave_drift_damping: list[dict[str, Any]]
 
-def solve(mesh: Mesh, omega_rad_s: F64, headings_deg: F64, *, mass: MassProperties, depth_m: float | None = ..., rho_kg_m3: float = ..., g_m_s2: float = ..., external_damping: F64 | None = ..., external_stiffness: F64 | None = ..., drift: list[str] = ..., limits: bool = ..., formulation: str = ..., name: str = ..., lid: bool | float | Mesh | None = ...) -> HydroDb: ...
+def solve(mesh: Mesh, omega_rad_s: F64, headings_deg: F64, *, mass: MassProperties, depth_m: float | None = ..., rho_kg_m3: float = ..., g_m_s2: float = ..., external_damping: F64 | None = ..., external_stiffness: F64 | None = ..., drift: list[str] = ..., limits: bool = ..., formulation: str = ..., name: str = ..., lid: bool | float | Mesh | None = ..., drift_damping_speed_m_s: float | None = ..., drift_damping_basis_flow: str = ..., drift_damping_velocity_dofs: list[str] = ...) -> HydroDb: ...
 
 class Spectrum:
     @staticmethod

@@ -36,6 +36,9 @@ def solve_hydrodb(
     formulation: str = "source",
     name: str = "bem",
     lid: bool | float | Mesh | None = None,
+    drift_damping_speed_m_s: float | None = None,
+    drift_damping_basis_flow: str = "double_body",
+    drift_damping_velocity_dofs: Sequence[str] = ("surge",),
 ) -> HydroDb:
     """Radiation and diffraction of ``mesh`` (see :func:`solve`) as a HydroDb."""
     db = _moorsim.solve(
@@ -53,6 +56,9 @@ def solve_hydrodb(
         formulation=formulation,
         name=name,
         lid=lid,
+        drift_damping_speed_m_s=drift_damping_speed_m_s,
+        drift_damping_basis_flow=drift_damping_basis_flow,
+        drift_damping_velocity_dofs=list(drift_damping_velocity_dofs),
     )
     return HydroDb(db)
 
@@ -73,6 +79,9 @@ def solve(
     formulation: str = "source",
     name: str = "bem",
     lid: bool | float | Mesh | None = None,
+    drift_damping_speed_m_s: float | None = None,
+    drift_damping_basis_flow: str = "double_body",
+    drift_damping_velocity_dofs: Sequence[str] = ("surge",),
 ) -> xr.Dataset:
     """Solve the radiation and diffraction problems of ``mesh``.
 
@@ -98,6 +107,14 @@ def solve(
         hull's mean panel size, its edge half a lid panel inside the
         waterline), a number that panel size in m, or a lid :class:`Mesh`
         (panels in a plane z <= 0).
+    drift_damping_speed_m_s : also the wave drift damping by the low-speed
+        (O(τ)) panel method, with this speed step of the central difference
+        in U, m/s (deep water, no lid; keep kU small against the drift
+        curve's bends, e.g. 0.1 m/s on a 300 m tanker: docs/theory/bem.md §6,
+        §7). As the case files' ``[analysis.bem] drift_damping_speed_m_s``.
+    drift_damping_basis_flow : the steady flow of the O(τ) problem,
+        "double_body" (default) or "uniform" (the thesis' stream −U x̂).
+    drift_damping_velocity_dofs : the slow velocities, "surge" and/or "sway".
 
     Returns
     -------
@@ -107,12 +124,17 @@ def solve(
     (omega, wave_direction, influenced_dof), ``rao``
     (omega, wave_direction, radiating_dof), ``inertia_matrix``,
     ``hydrostatic_stiffness`` and, when asked, ``mean_drift_far_field``,
-    ``mean_drift_near_field``. Complex values are Re{X e^{+iωt}}; conjugate
-    them to compare with Capytaine. Raises :class:`moorsim.Error`.
+    ``mean_drift_near_field``, ``wave_drift_damping`` (surge velocity) and
+    ``wave_drift_damping_sway`` (omega, wave_direction, influenced_dof).
+    Complex values are Re{X e^{+iωt}}; conjugate them to compare with
+    Capytaine. Raises :class:`moorsim.Error`.
     """
     return solve_hydrodb(
         mesh, omega_rad_s, headings_deg, mass=mass, water_depth_m=water_depth_m,
         rho_kg_m3=rho_kg_m3, g_m_s2=g_m_s2, external_damping=external_damping,
         external_stiffness=external_stiffness, drift=drift, limits=limits,
         formulation=formulation, name=name, lid=lid,
+        drift_damping_speed_m_s=drift_damping_speed_m_s,
+        drift_damping_basis_flow=drift_damping_basis_flow,
+        drift_damping_velocity_dofs=drift_damping_velocity_dofs,
     ).to_dataset()

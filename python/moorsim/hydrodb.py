@@ -27,6 +27,8 @@ __all__ = ["DOF_NAMES", "HydroDb", "TIME_CONVENTION"]
 
 #: Capytaine's names of the six rigid-body DOFs, in moorsim's order.
 DOF_NAMES = ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"]
+# the slow velocity of a wave drift damping table (`velocity_dof`)
+_VELOCITY_NAMES = {0: "surge", 1: "sway"}
 #: The ``time_convention`` attribute of the datasets moorsim writes.
 TIME_CONVENTION = "exp(+i omega t)"
 
@@ -48,7 +50,9 @@ class HydroDb:
     ``added_mass``, ``radiation_damping`` (n_omega, 6, 6) with ``[k, i, j]`` the
     force in DOF i due to motion j, ``excitation``, ``froude_krylov``,
     ``diffraction``, ``rao`` (n_headings, n_omega, 6) complex (e^{iωt}),
-    ``mean_drift`` (dict method -> (n_headings, n_omega, 6)), ``mass_matrix``,
+    ``mean_drift`` (dict method -> (n_headings, n_omega, 6)),
+    ``wave_drift_damping`` (list of dicts: ``method``, ``velocity_dof`` 0 surge /
+    1 sway, ``values`` (n_headings, n_omega, 6) = −∂X̄_k/∂u), ``mass_matrix``,
     ``hydrostatic_stiffness``, ``external_damping``, ``external_stiffness`` (6, 6).
     Pickles through its JSON form.
     """
@@ -145,6 +149,8 @@ class HydroDb:
         ``hydrostatic_stiffness``; dimensions ``omega``, ``wave_direction``,
         ``radiating_dof``, ``influenced_dof``) and moorsim's conventions
         (module docstring), plus ``rao``, ``mean_drift_<method>``,
+        ``wave_drift_damping`` (surge velocity), ``wave_drift_damping_sway``
+        (attributes ``method``, ``velocity_dof``),
         ``external_damping``, ``external_stiffness``,
         ``added_mass_zero_frequency``, ``added_mass_infinite_frequency``."""
         db = self._db
@@ -185,6 +191,13 @@ class HydroDb:
             data["rao"] = (("omega", "wave_direction", "radiating_dof"), np.transpose(db.rao, (1, 0, 2)))
         for method, table in db.mean_drift.items():
             data[f"mean_drift_{method}"] = (wave, np.transpose(table, (1, 0, 2)))
+        for t in db.wave_drift_damping:
+            dof = int(t["velocity_dof"])
+            name = "wave_drift_damping" if dof == 0 else f"wave_drift_damping_{_VELOCITY_NAMES.get(dof, f'dof{dof}')}"
+            data[name] = xr.Variable(wave, np.transpose(t["values"], (1, 0, 2)),
+                                     {"method": t["method"], "velocity_dof": dof,
+                                      "long_name": "-d(mean drift)/d(slow velocity) per unit amplitude^2",
+                                      "units": "N s/m^3 (forces), N s/m^2 (moments)"})
         for name in ("added_mass_zero_frequency", "added_mass_infinite_frequency"):
             m = getattr(db, name)
             if m is not None:
@@ -236,6 +249,14 @@ class HydroDb:
             if str(name).startswith("mean_drift_"):
                 drift[str(name)[len("mean_drift_"):]] = np.ascontiguousarray(
                     ds[name].transpose("wave_direction", "omega", "influenced_dof").values, dtype=float)
+        damping = []
+        for name in ds.data_vars:
+            if str(name) == "wave_drift_damping" or str(name).startswith("wave_drift_damping_"):
+                da = ds[name]
+                damping.append((str(da.attrs.get("method", "table")), int(da.attrs.get("velocity_dof", 0)),
+                                np.ascontiguousarray(da.transpose("wave_direction", "omega", "influenced_dof").values,
+                                                     dtype=float)))
+        damping.sort(key=lambda t: t[1])
         limits = {}
         for name in ("added_mass_zero_frequency", "added_mass_infinite_frequency"):
             if name in ds:
@@ -262,6 +283,7 @@ class HydroDb:
             diffraction=wave_table("diffraction_force"),
             rao=wave_table("rao"),
             mean_drift=drift,
+            wave_drift_damping=damping,
             symmetry=str(ds.attrs.get("symmetry", "undeclared")),
             **limits,
         )

@@ -141,3 +141,72 @@ def test_against_capytaine_if_installed():
         x = complex(fo.sel(influenced_dof=d))
         print(f"excitation {d}: moorsim {x:.6e} Capytaine {ft[i]:.6e}")
         assert abs(x - ft[i]) < 0.005 * s
+
+
+def _fixed_cylinder():
+    # the fixed cylinder R = 1 m, T = 2 m of crates/moorsim-bem/tests/
+    # forward_speed_far.rs (32 around, 8 down the side, 4 rings on the
+    # bottom, both symmetry planes), held by stiff springs
+    mesh = moorsim.Mesh.cylinder(1.0, 2.0, 32, 8, panels_radial=4, xz_symmetry=True, yz_symmetry=True)
+    mass = moorsim.MassProperties(RHO * math.pi * 2.0, [0.0, 0.0, -1.0], [0.5, 0.8, 0.8])
+    return mesh, mass, np.eye(6) * 1.0e12
+
+
+def test_wave_drift_damping_against_aranha_on_the_fixed_cylinder():
+    # B1 = -dX/dU by the low-speed panel method (double-body basis flow, the
+    # default) through the Python interface, head seas, KR = 1, against
+    # Aranha's (1994) estimate from the same database's zero-speed near-field
+    # drift P(w): B1 = -(w/g)(4P + w dP/dw), dP/dw by central differences at
+    # +-2 %. Aranha's formula is an estimate that the literature finds close
+    # to full steady-flow results for a vertical cylinder; the Rust test of
+    # the same body (double_body_far_and_near_b1_agree_on_the_fixed_cylinder)
+    # holds the far field within 10 % of it: the same band here.
+    mesh, mass, stiff = _fixed_cylinder()
+    w = math.sqrt(1.0 * G)
+    omega = [0.98 * w, w, 1.02 * w]
+    db = moorsim.bem.solve_hydrodb(mesh, omega, [180.0], mass=mass, rho_kg_m3=RHO, g_m_s2=G,
+                                   external_stiffness=stiff, drift=["near_field"],
+                                   drift_damping_speed_m_s=0.05)
+    (table,) = db.wave_drift_damping
+    assert table["method"] == "panel_low_speed_double_body"
+    assert table["velocity_dof"] == 0
+    b1 = table["values"][0, 1, 0]
+    p = db.mean_drift["near_field"][0, :, 0]
+    dp = (p[2] - p[0]) / (0.04 * w)
+    aranha = -(w / G) * (4.0 * p[1] + w * dp)
+    print(f"B1 {b1:.4e} Aranha {aranha:.4e} ratio {b1 / aranha:.4f}")
+    assert b1 > 0.0
+    assert b1 / aranha == pytest.approx(1.0, abs=0.10)
+
+
+def test_wave_drift_damping_tables_in_the_dataset_and_back(small_hemisphere):
+    # head and following seas of the fore-aft symmetric hemisphere give the
+    # same B1 (an exact mirror of the problem: rounding); both slow velocities;
+    # the dataset's variables carry the method and survive the round trip
+    ds = moorsim.bem.solve(small_hemisphere, [3.0], [180.0, 0.0], mass=hemisphere_mass(),
+                           drift_damping_speed_m_s=0.05, drift_damping_velocity_dofs=["surge", "sway"])
+    b1 = ds["wave_drift_damping"]
+    assert b1.dims == ("omega", "wave_direction", "influenced_dof")
+    assert b1.attrs["method"] == "panel_low_speed_double_body"
+    assert ds["wave_drift_damping_sway"].attrs["velocity_dof"] == 1
+    head, following = (float(b1.sel(influenced_dof="Surge").isel(omega=0, wave_direction=i)) for i in (0, 1))
+    assert head == pytest.approx(following, rel=1e-9)
+    back = moorsim.HydroDb.from_dataset(ds)
+    assert back == moorsim.bem.solve_hydrodb(small_hemisphere, [3.0], [180.0, 0.0], mass=hemisphere_mass(),
+                                             drift_damping_speed_m_s=0.05,
+                                             drift_damping_velocity_dofs=["surge", "sway"])
+
+
+def test_wave_drift_damping_bad_inputs_name_the_argument(small_hemisphere):
+    with pytest.raises(moorsim.Error, match="drift_damping_basis_flow"):
+        moorsim.bem.solve(small_hemisphere, [3.0], [180.0], mass=hemisphere_mass(),
+                          drift_damping_speed_m_s=0.05, drift_damping_basis_flow="potential_flow")
+    with pytest.raises(moorsim.Error, match="drift_damping_velocity_dofs"):
+        moorsim.bem.solve(small_hemisphere, [3.0], [180.0], mass=hemisphere_mass(),
+                          drift_damping_speed_m_s=0.05, drift_damping_velocity_dofs=["heave"])
+    with pytest.raises(moorsim.Error, match="deep water"):
+        moorsim.bem.solve(small_hemisphere, [3.0], [180.0], mass=hemisphere_mass(), water_depth_m=10.0,
+                          drift_damping_speed_m_s=0.05)
+    with pytest.raises(moorsim.Error, match="speed step"):
+        moorsim.bem.solve(small_hemisphere, [3.0], [180.0], mass=hemisphere_mass(),
+                          drift_damping_speed_m_s=-0.05)

@@ -15,7 +15,8 @@
 //! * [`forward_speed`]: low forward speed to O(τ), τ = Uω/g (Wichers 1988
 //!   §2.6): the O(τ) Green function and the second solve with the zero-speed
 //!   operator ([`forward_speed::solve_low_speed`]; deep water), the near-field
-//!   drift at ±U and the wave drift damping B₁ ([`forward_speed::wave_drift_damping`]).
+//!   drift at ±U and the wave drift damping B₁ ([`forward_speed::wave_drift_damping`];
+//!   a database's tables by [`forward_speed::add_wave_drift_damping`]).
 //! * [`cost`]: the memory and work of one frequency before it is solved
 //!   ([`frequency_cost`]: peak bytes of the dense matrices, Green-function
 //!   pairs, LU flops, from the panel count, symmetry, formulation and drift

@@ -11,6 +11,7 @@ use crate::error::{IntoPy, invalid};
 use crate::hydrodb::PyHydroDb;
 use crate::mesh::{PyMassProperties, PyMesh};
 use moorsim_bem::analysis::{AnalysisSpec, run};
+use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh, add_wave_drift_damping};
 use moorsim_bem::solver::Formulation;
 use moorsim_bem::{BemBody, SolverSettings};
 use moorsim_core::{Water, WaterDepth};
@@ -82,12 +83,40 @@ fn formulation_of(name: &str, near: bool) -> PyResult<Formulation> {
         "source" => Ok(Formulation::Source),
         "potential" if near => Err(invalid(
             "formulation",
-            "\"potential\" gives no body velocities, which near-field drift needs; use \"source\"",
+            "\"potential\" gives no body velocities, which the near-field drift and the wave drift damping need; use \"source\"",
         )),
         "potential" => Ok(Formulation::Potential),
         other => Err(invalid(
             "formulation",
             format!("unknown formulation `{other}`; use \"source\" or \"potential\""),
+        )),
+    }
+}
+
+/// The slow-velocity DOFs of `drift_damping_velocity_dofs` ("surge", "sway").
+fn velocity_dofs(names: &[String]) -> PyResult<Vec<usize>> {
+    names
+        .iter()
+        .map(|n| match n.as_str() {
+            "surge" => Ok(0),
+            "sway" => Ok(1),
+            other => Err(invalid(
+                "drift_damping_velocity_dofs",
+                format!("unknown slow velocity `{other}`; use \"surge\" and/or \"sway\""),
+            )),
+        })
+        .collect()
+}
+
+/// The basis flow of `drift_damping_basis_flow` (the library's default
+/// free-surface mesh for the double body, as the case files without keys).
+fn basis_flow_of(name: &str) -> PyResult<BasisFlow> {
+    match name {
+        "double_body" => Ok(BasisFlow::DoubleBody(FreeSurfaceMesh::default())),
+        "uniform" => Ok(BasisFlow::Uniform),
+        other => Err(invalid(
+            "drift_damping_basis_flow",
+            format!("unknown basis flow `{other}`; use \"double_body\" (the default) or \"uniform\""),
         )),
     }
 }
@@ -102,9 +131,15 @@ fn formulation_of(name: &str, near: bool) -> PyResult<Formulation> {
 /// frequencies (extended boundary integral equation, moorsim-bem): None or
 /// False no lid, True a waterplane lid of the hull's mean panel size, a
 /// number that panel size (m), or a lid `Mesh` (panels in a plane z ≤ 0).
+/// `drift_damping_speed_m_s` also computes the wave drift damping by the
+/// low-speed (O(τ)) panel method with that speed step (deep water, no lid;
+/// moorsim-bem `forward_speed`, docs/theory/bem.md §7), about
+/// `drift_damping_basis_flow` ("double_body", the default, or "uniform"),
+/// for the slow velocities `drift_damping_velocity_dofs` ("surge" and/or
+/// "sway"): the database's `wave_drift_damping` tables.
 /// The GIL is released while solving.
 #[pyfunction]
-#[pyo3(signature = (mesh, omega_rad_s, headings_deg, *, mass, depth_m=None, rho_kg_m3=1025.0, g_m_s2=9.81, external_damping=None, external_stiffness=None, drift=Vec::new(), limits=false, formulation="source", name="bem", lid=None))]
+#[pyo3(signature = (mesh, omega_rad_s, headings_deg, *, mass, depth_m=None, rho_kg_m3=1025.0, g_m_s2=9.81, external_damping=None, external_stiffness=None, drift=Vec::new(), limits=false, formulation="source", name="bem", lid=None, drift_damping_speed_m_s=None, drift_damping_basis_flow="double_body", drift_damping_velocity_dofs=vec!["surge".to_string()]))]
 #[allow(clippy::too_many_arguments)]
 pub fn solve(
     py: Python<'_>,
@@ -122,14 +157,19 @@ pub fn solve(
     formulation: &str,
     name: &str,
     lid: Option<&Bound<'_, PyAny>>,
+    drift_damping_speed_m_s: Option<f64>,
+    drift_damping_basis_flow: &str,
+    drift_damping_velocity_dofs: Vec<String>,
 ) -> PyResult<PyHydroDb> {
     let lid = lid_of(lid)?;
     let water = water(depth_m, rho_kg_m3, g_m_s2)?;
     let (far, near) = drift_flags(&drift)?;
+    let damping_dofs = velocity_dofs(&drift_damping_velocity_dofs)?;
     let zero = [[0.0; 6]; 6];
     let settings = SolverSettings {
         velocities: near,
-        formulation: formulation_of(formulation, near)?,
+        formulation: formulation_of(formulation, near || drift_damping_speed_m_s.is_some())?,
+        low_speed_basis_flow: basis_flow_of(drift_damping_basis_flow)?,
         ..SolverSettings::default()
     };
     let omega = vec1(&omega_rad_s);
@@ -175,7 +215,11 @@ pub fn solve(
                 limits,
                 settings,
             };
-            Ok(run(&body, &spec, name, |_, _| ())?.db)
+            let mut db = run(&body, &spec, name, |_, _| ())?.db;
+            if let Some(u) = drift_damping_speed_m_s {
+                add_wave_drift_damping(&mut db, &body, &spec, u, &damping_dofs, |_, _| ())?;
+            }
+            Ok(db)
         })
         .py_err()?;
     Ok(PyHydroDb { inner: db })

@@ -14,7 +14,7 @@ use crate::convert::{
     complex_table, matrices6, matrix6, py_complex_table, py_matrices6, py_matrix6, py_real_table, vec1,
 };
 use crate::error::{IntoPy, invalid};
-use moorsim_hydro::hydro_db::HeadingFrequencyTable;
+use moorsim_hydro::hydro_db::{HeadingFrequencyTable, WaveDriftDampingTable};
 use moorsim_hydro::wamit::{self, WamitFrequencyColumn, WamitOptions};
 use moorsim_hydro::{BodySymmetry, CapytaineOptions, HydroDb, MeanDriftTable};
 
@@ -143,9 +143,10 @@ impl PyHydroDb {
     /// `radiation_damping` (n_omega, 6, 6) with `[k, i, j]` = force in DOF i
     /// due to motion j; `excitation`, `froude_krylov`, `diffraction`, `rao`
     /// (n_headings, n_omega, 6) complex, e^{iωt}; `mean_drift` a dict
-    /// method → (n_headings, n_omega, 6).
+    /// method → (n_headings, n_omega, 6); `wave_drift_damping` a list of
+    /// (method, velocity_dof, (n_headings, n_omega, 6)).
     #[staticmethod]
-    #[pyo3(signature = (name, source, omega_rad_s, headings_deg, added_mass, radiation_damping, excitation, *, rho_kg_m3=1025.0, g_m_s2=9.81, water_depth_m=None, forward_speed_m_s=0.0, reference_point_m=[0.0; 3], mass_matrix=None, hydrostatic_stiffness=None, external_damping=None, external_stiffness=None, added_mass_zero_frequency=None, added_mass_infinite_frequency=None, froude_krylov=None, diffraction=None, rao=None, mean_drift=None, symmetry="undeclared"))]
+    #[pyo3(signature = (name, source, omega_rad_s, headings_deg, added_mass, radiation_damping, excitation, *, rho_kg_m3=1025.0, g_m_s2=9.81, water_depth_m=None, forward_speed_m_s=0.0, reference_point_m=[0.0; 3], mass_matrix=None, hydrostatic_stiffness=None, external_damping=None, external_stiffness=None, added_mass_zero_frequency=None, added_mass_infinite_frequency=None, froude_krylov=None, diffraction=None, rao=None, mean_drift=None, wave_drift_damping=None, symmetry="undeclared"))]
     #[allow(clippy::too_many_arguments)]
     fn from_arrays(
         name: &str,
@@ -170,6 +171,7 @@ impl PyHydroDb {
         diffraction: Option<PyReadonlyArray3<'_, Complex64>>,
         rao: Option<PyReadonlyArray3<'_, Complex64>>,
         mean_drift: Option<HashMap<String, PyReadonlyArray3<'_, f64>>>,
+        wave_drift_damping: Option<Vec<(String, usize, PyReadonlyArray3<'_, f64>)>>,
         symmetry: &str,
     ) -> PyResult<Self> {
         let mut db = HydroDb::new(name, source, vec1(&omega_rad_s), vec1(&headings_deg));
@@ -222,6 +224,23 @@ impl PyHydroDb {
                 .map(|h| (0..nw).map(|w| std::array::from_fn(|d| v[[h, w, d]])).collect())
                 .collect();
             db.mean_drift.push(MeanDriftTable { method, values });
+        }
+        for (i, (method, velocity_dof, a)) in wave_drift_damping.unwrap_or_default().into_iter().enumerate() {
+            let v = a.as_array();
+            if v.shape() != [nh, nw, 6] {
+                return Err(invalid(
+                    &format!("wave_drift_damping[{i}]"),
+                    format!("must have shape ({nh}, {nw}, 6), got {:?}", v.shape()),
+                ));
+            }
+            let values = (0..nh)
+                .map(|h| (0..nw).map(|w| std::array::from_fn(|d| v[[h, w, d]])).collect())
+                .collect();
+            db.wave_drift_damping.push(WaveDriftDampingTable {
+                method,
+                velocity_dof,
+                values,
+            });
         }
         db.validate().py_err()?;
         Ok(PyHydroDb { inner: db })
@@ -361,6 +380,26 @@ impl PyHydroDb {
             d.set_item(&t.method, py_real_table(py, &t.values))?;
         }
         Ok(d)
+    }
+
+    /// Wave drift damping tables: a list of dicts with `method` (e.g.
+    /// "panel_low_speed_double_body"), `velocity_dof` (0 surge, 1 sway: the
+    /// slow velocity the derivative is taken along) and `values`
+    /// (n_headings, n_omega, 6): −∂X̄_k/∂u per unit amplitude², N·s/m³ (k = 1,
+    /// 2, 3), N·s/m² (k = 4, 5, 6).
+    #[getter]
+    fn wave_drift_damping<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        self.inner
+            .wave_drift_damping
+            .iter()
+            .map(|t| {
+                let d = PyDict::new(py);
+                d.set_item("method", &t.method)?;
+                d.set_item("velocity_dof", t.velocity_dof)?;
+                d.set_item("values", py_real_table(py, &t.values))?;
+                Ok(d)
+            })
+            .collect()
     }
 
     fn __repr__(&self) -> String {

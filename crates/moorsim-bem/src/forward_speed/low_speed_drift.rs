@@ -54,7 +54,7 @@ use num_complex::Complex64 as C;
 use moorsim_core::{Error, Result};
 use moorsim_hydro::hydro_db::WaveDriftDampingTable;
 
-use super::double_body::DoubleBodyFlow;
+use super::double_body::{BasisFlow, DoubleBodyFlow};
 use super::solve::{LowSpeedField, basis_flow, g1_at_image_points, solve_low_speed_with_flow};
 use crate::analysis::AnalysisSpec;
 use crate::body::BemBody;
@@ -581,7 +581,7 @@ pub(crate) fn wave_drift_damping_with_knobs(
 }
 
 /// The `HydroDb` table of B₁ for a surge velocity (`velocity_dof` 0, method
-/// "panel_low_speed") at every frequency and heading of `spec`, from
+/// [`low_speed_method`] of the spec's basis flow) at every frequency and heading of `spec`, from
 /// [`wave_drift_damping`] with the speed step `speed_m_s`; `progress(i, n)`
 /// after each frequency.
 pub fn wave_drift_damping_table(
@@ -601,14 +601,26 @@ pub fn wave_drift_damping_table(
         progress(iw + 1, nw);
     }
     Ok(WaveDriftDampingTable {
-        method: PANEL_LOW_SPEED.to_string(),
+        method: low_speed_method(settings.low_speed_basis_flow).to_string(),
         velocity_dof: 0,
         values,
     })
 }
 
-/// The `method` of the tables of [`wave_drift_damping_table`].
+/// The `method` of the tables of [`wave_drift_damping_table`] with the
+/// thesis' uniform stream (`BasisFlow::Uniform`).
 pub const PANEL_LOW_SPEED: &str = "panel_low_speed";
+
+/// The `method` of a wave drift damping table made about `basis`:
+/// [`PANEL_LOW_SPEED`] for the uniform stream, "panel_low_speed_double_body"
+/// (the default) and "panel_low_speed_double_body_hull_terms".
+pub fn low_speed_method(basis: BasisFlow) -> &'static str {
+    match basis {
+        BasisFlow::Uniform => PANEL_LOW_SPEED,
+        BasisFlow::DoubleBody(_) => "panel_low_speed_double_body",
+        BasisFlow::DoubleBodyHullTerms => "panel_low_speed_double_body_hull_terms",
+    }
+}
 
 #[cfg(test)]
 mod tests {

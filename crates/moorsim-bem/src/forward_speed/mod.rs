@@ -17,7 +17,9 @@
 //!   control surface in the moving frame (the independent check).
 //! * [`sway_velocity`]: the derivatives of a slow sway velocity (`velocity_dof`
 //!   1) by the same solve on the body turned by −90° about z.
+//! * [`database`]: the tables of both for a body's `HydroDb`.
 
+pub mod database;
 pub mod double_body;
 pub mod far_field;
 pub mod free_surface_forcing;
@@ -29,12 +31,13 @@ pub mod sway_velocity;
 #[cfg(test)]
 pub(crate) mod test_bodies;
 
+pub use database::{add_wave_drift_damping, wave_drift_damping_tables};
 pub use double_body::{BasisFlow, DoubleBodyFlow, double_body_flow};
 pub use far_field::{LowSpeedFarDrift, mean_drift_low_speed_far, wave_drift_damping_far};
 pub use free_surface_forcing::FreeSurfaceMesh;
 pub use low_speed_drift::{
-    LowSpeedDrift, PANEL_LOW_SPEED, WaveDriftDamping, mean_drift_low_speed, wave_drift_damping,
-    wave_drift_damping_table,
+    LowSpeedDrift, PANEL_LOW_SPEED, WaveDriftDamping, low_speed_method, mean_drift_low_speed,
+    wave_drift_damping, wave_drift_damping_table,
 };
 pub use mean_second_order::{SteadySecondOrderB1, steady_second_order_b1};
 pub use solve::{LowSpeedFrequency, encounter_frequency, solve_low_speed};

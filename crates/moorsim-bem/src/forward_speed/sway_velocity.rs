@@ -27,7 +27,7 @@ use moorsim_core::Result;
 use moorsim_hydro::hydro_db::WaveDriftDampingTable;
 
 use super::double_body::DoubleBodyFlow;
-use super::low_speed_drift::{PANEL_LOW_SPEED, WaveDriftDamping, wave_drift_damping_with_flow};
+use super::low_speed_drift::{WaveDriftDamping, low_speed_method, wave_drift_damping_with_flow};
 use super::solve::basis_flow;
 use crate::analysis::AnalysisSpec;
 use crate::body::BemBody;
@@ -113,7 +113,7 @@ fn sway_on_turned(
 }
 
 /// The `HydroDb` table of D_k2 for a sway velocity (`velocity_dof` 1,
-/// method "panel_low_speed") at every frequency and heading of `spec`, the
+/// method [`super::low_speed_method`] of the spec's basis flow) at every frequency and heading of `spec`, the
 /// counterpart of [`super::wave_drift_damping_table`] (the same cost: two
 /// O(τ) solves per frequency and heading); `progress(i, n)` after each
 /// frequency.
@@ -134,7 +134,7 @@ pub fn sway_wave_drift_damping_table(
         progress(iw + 1, nw);
     }
     Ok(WaveDriftDampingTable {
-        method: PANEL_LOW_SPEED.to_string(),
+        method: low_speed_method(spec.settings.low_speed_basis_flow).to_string(),
         velocity_dof: 1,
         values,
     })

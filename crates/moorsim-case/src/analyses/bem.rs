@@ -419,18 +419,6 @@ fn free_surface_mesh(case: &Case, lc: &LoadCase, spec: &BemSpec) -> Result<FreeS
     })
 }
 
-/// The `method` of a low-speed wave drift damping table, which records its
-/// basis flow: "panel_low_speed" (the uniform stream, as the library's
-/// tables and the databases written before the basis flow was a key) or
-/// "panel_low_speed_double_body".
-pub(crate) fn low_speed_method(basis: BasisFlow) -> &'static str {
-    match basis {
-        BasisFlow::Uniform => moorsim_bem::forward_speed::PANEL_LOW_SPEED,
-        BasisFlow::DoubleBody(_) => "panel_low_speed_double_body",
-        BasisFlow::DoubleBodyHullTerms => "panel_low_speed_double_body_hull_terms",
-    }
-}
-
 /// The key value of a basis flow (`drift_damping_basis_flow`; the hull
 /// terms alone are a library study option with no key).
 fn basis_flow_name(basis: BasisFlow) -> &'static str {
@@ -669,18 +657,15 @@ fn compute(case: &Case, lc: &LoadCase, p: &Prepared) -> Result<(Value, HydroDb)>
     // The solver declares the symmetry it used (moorsim-bem's `run`).
     let mut db = result.db.clone();
     if let Some(u) = p.drift_damping_speed_m_s {
-        use moorsim_bem::forward_speed::{sway_wave_drift_damping_table, wave_drift_damping_table};
-        for &dof in &p.drift_damping_velocity_dofs {
-            let progress = crate::progress::detail;
-            let table = if dof == 0 {
-                wave_drift_damping_table(&body, &p.aspec, u, progress)
-            } else {
-                sway_wave_drift_damping_table(&body, &p.aspec, u, progress)
-            };
-            let mut table = at(case, lc, "analysis.bem.drift_damping_speed_m_s", table)?;
-            table.method = low_speed_method(p.aspec.settings.low_speed_basis_flow).to_string();
-            db.wave_drift_damping.push(table);
-        }
+        let added = moorsim_bem::forward_speed::add_wave_drift_damping(
+            &mut db,
+            &body,
+            &p.aspec,
+            u,
+            &p.drift_damping_velocity_dofs,
+            crate::progress::detail,
+        );
+        at(case, lc, "analysis.bem.drift_damping_speed_m_s", added)?;
     }
     let hydro = &p.hydro;
     let settings = p.aspec.settings;

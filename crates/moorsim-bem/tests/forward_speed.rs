@@ -463,15 +463,25 @@ fn oblique_wigley_timman_newman_study() {
 /// The full Wigley mesh of the tests above (`along` × `girth` per half, no
 /// symmetry used) turned by `angle_deg` about z and moved by `offset_m`, free,
 /// with the double-body flow and its free-surface forcing (R_F, panels per
-/// wavelength): the O(τ) solve at kL ≈ 4, U = 0.3 m/s, head seas.
+/// wavelength): the O(τ) solve at kL ≈ 4, U = 0.3 m/s, head seas. `graded`:
+/// the stations graded towards the stems (dd20t's study), else uniform in x.
 fn turned_wigley_double_body(
-    (along, girth): (usize, usize),
+    (along, girth, graded): (usize, usize, bool),
     angle_deg: f64,
     offset_m: [f64; 2],
     (rf, ppw): (f64, f64),
 ) -> moorsim_bem::forward_speed::LowSpeedFrequency {
     use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
-    let half = moorsim_mesh::generators::wigley(10.0, 1.0, 0.625, along, girth, true).expect("mesh");
+    let mut half = moorsim_mesh::generators::wigley(10.0, 1.0, 0.625, along, girth, true).expect("mesh");
+    if graded {
+        // x = (L/2) sin(πs/2) for the generator's uniform s = 2x/L: panels
+        // graded towards the stems, the offsets y(x, z) recomputed
+        for v in &mut half.vertices {
+            let x = 5.0 * (0.5 * PI * v[0] / 5.0).sin();
+            v[1] = 0.5 * (1.0 - (x / 5.0).powi(2)) * (1.0 - (v[2] / 0.625).powi(2));
+            v[0] = x;
+        }
+    }
     let mut full = half.full();
     let (sa, ca) = angle_deg.to_radians().sin_cos();
     for v in &mut full.vertices {
@@ -497,7 +507,9 @@ fn turned_wigley_double_body(
 /// Study (issue 17, dd18t): where the turned Wigley hull's Timman–Newman
 /// residual comes from ([`turned_wigley_double_body`]): `DD18T_ANGLE` degrees
 /// (default 30), `DD18T_OFFSET=x,y` (1.0,0.5 m), `DD18T_WMESH=along,girth`
-/// per half (24,6), `DD18T_RF` (8), `DD18T_PPW` (8); prints the residual and
+/// per half (24,6), `DD18T_RF` (8), `DD18T_PPW` (8), `DD20T_GRADED` (set:
+/// stations graded towards the stems); prints the residual, the uniform
+/// stream's waterline prediction and
 /// m_kj + m_jk beside m_kj per entry (of the largest entry of m). Run with
 /// `--ignored --exact … --nocapture`.
 #[test]
@@ -506,17 +518,27 @@ fn oblique_wigley_timman_newman_trace_study() {
     let env = crate::forward_speed_far::dd17j_env;
     let (m, off) = (env("DD18T_WMESH", "24,6"), env("DD18T_OFFSET", "1.0,0.5"));
     let low = turned_wigley_double_body(
-        (m[0] as usize, m[1] as usize),
+        (
+            m[0] as usize,
+            m[1] as usize,
+            std::env::var("DD20T_GRADED").is_ok(),
+        ),
         env("DD18T_ANGLE", "30")[0],
         [off[0], off[1]],
         (env("DD18T_RF", "8")[0], env("DD18T_PPW", "8")[0]),
     );
-    for (name, m) in [("dA/dU", low.added_mass_d_speed), ("dB/dU", low.damping_d_speed)] {
+    for (name, m, wl) in [
+        ("dA/dU", low.added_mass_d_speed, low.added_mass_d_speed_waterline),
+        ("dB/dU", low.damping_d_speed, low.damping_d_speed_waterline),
+    ] {
         let big = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
         println!(
             "oblique Wigley {name}: residual {:.4} of the largest entry {big:.4e}",
             timman_newman_residual(&m) / big
         );
+        for i in 0..6 {
+            println!("  wl {:?}", wl[i].map(|v| (v / big * 1e4).round() / 1e4));
+        }
         for i in 0..6 {
             let row: Vec<f64> = (0..6)
                 .map(|j| ((m[i][j] + m[j][i]) / big * 1e4).round() / 1e4)
@@ -541,7 +563,7 @@ fn oblique_wigley_timman_newman_trace_study() {
 /// observed, 10–20 below the unpatched sheet's at 2–10°.
 #[test]
 fn turned_wigley_timman_newman_holds_with_the_double_body_free_surface() {
-    let low = turned_wigley_double_body((36, 9), 30.0, [1.0, 0.5], (8.0, 8.0));
+    let low = turned_wigley_double_body((36, 9, false), 30.0, [1.0, 0.5], (8.0, 8.0));
     for (name, m) in [("dA/dU", low.added_mass_d_speed), ("dB/dU", low.damping_d_speed)] {
         let big = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
         let tn = timman_newman_residual(&m);

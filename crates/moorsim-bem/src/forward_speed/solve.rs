@@ -1260,4 +1260,117 @@ mod tests {
             }
         }
     }
+
+    /// The Wigley hull L = 10 m, B = 1 m, T = 0.625 m (`along` × `girth` per
+    /// half), full mesh, turned by `angle_deg` about z and moved by `offset_m`
+    /// (tests/forward_speed.rs' `turned_wigley_double_body`), and its two stems
+    /// (the ends of the waterline, x = ±L/2 turned and moved).
+    fn turned_wigley(
+        (along, girth): (usize, usize),
+        angle_deg: f64,
+        offset_m: [f64; 2],
+    ) -> (BemBody, [[f64; 2]; 2]) {
+        let half = moorsim_mesh::generators::wigley(10.0, 1.0, 0.625, along, girth, true).expect("mesh");
+        let mut full = half.full();
+        let (sa, ca) = angle_deg.to_radians().sin_cos();
+        let turn = |x: f64, y: f64| [ca * x - sa * y + offset_m[0], sa * x + ca * y + offset_m[1]];
+        for v in &mut full.vertices {
+            let [x, y] = turn(v[0], v[1]);
+            *v = [x, y, v[2]];
+        }
+        (
+            BemBody::new(&full, None).expect("body"),
+            [turn(5.0, 0.0), turn(-5.0, 0.0)],
+        )
+    }
+
+    /// `flow` with its m-terms zeroed on the panels whose centroid lies within
+    /// `cut_m` (horizontally) of a stem: there W = −x̂ + ∇φ̄ is set to 0 and the
+    /// Hessian to 0, so m = (−Hn, x × m − n × W) = 0; σ̄ (the sheet's φ̄) is kept.
+    fn without_stem_m_terms(
+        body: &BemBody,
+        flow: &DoubleBodyFlow,
+        stems: [[f64; 2]; 2],
+        cut_m: f64,
+    ) -> DoubleBodyFlow {
+        let mut out = flow.clone();
+        for (i, el) in body.elements.iter().enumerate() {
+            let c = el.flat.centroid;
+            if stems.iter().any(|s| (c[0] - s[0]).hypot(c[1] - s[1]) < cut_m) {
+                out.disturbance_velocity[i] = [1.0, 0.0, 0.0];
+                out.hessian[i] = [[0.0; 3]; 3];
+            }
+        }
+        out
+    }
+
+    /// Study (issue 17, dd20t): where the turned Wigley hull's Timman–Newman
+    /// residual of ∂B/∂U lives. The hull of `turned_wigley` (`DD20T_WMESH`
+    /// along,girth per half, default 36,9; `DD20T_ANGLE` degrees, default 30;
+    /// moved to (1.0, 0.5) m, or to the origin with `DD20T_ORIGIN`), kL ≈ 4,
+    /// U = 0.3 m/s, head seas, per basis flow — the double body's hull terms
+    /// alone (`DoubleBodyHullTerms`: m-terms and Tuck's convective force, whose
+    /// symmetric part is the source method's discrete reciprocity error for the
+    /// datum m, plus the G₁ part, whose symmetric part is the waterline
+    /// prediction, subtracted) and with the sheet (`DoubleBody`) — with the
+    /// m-terms as computed and zeroed within `DD20T_CUT` m (default 0.3) of the
+    /// two stems ([`without_stem_m_terms`]). Prints per case the largest entry
+    /// of ∂A/∂U, ∂B/∂U, the residual max |m_kj + m_jk − wl_kj| (wl = 0 with the
+    /// sheet, which cancels it) and its surge–yaw and sway–yaw entries, of the
+    /// largest entry. Run with `--ignored --nocapture` (1–4 s CPU per mesh).
+    #[test]
+    #[ignore = "study: the turned Wigley hull's stems in the hull terms, dd20t"]
+    fn turned_wigley_stem_m_terms_study() {
+        use super::super::free_surface_forcing::FreeSurfaceMesh;
+        use super::super::test_bodies::floating_hemisphere_spec;
+        let var = |k: &str, d: &str| std::env::var(k).unwrap_or_else(|_| d.to_string());
+        let mesh: Vec<usize> = var("DD20T_WMESH", "36,9")
+            .split(',')
+            .map(|v| v.parse().expect("mesh"))
+            .collect();
+        let angle: f64 = var("DD20T_ANGLE", "30").parse().expect("angle");
+        let cut: f64 = var("DD20T_CUT", "0.3").parse().expect("cut");
+        let offset = if std::env::var("DD20T_ORIGIN").is_ok() {
+            [0.0; 2]
+        } else {
+            [1.0, 0.5]
+        };
+        let (body, stems) = turned_wigley((mesh[0], mesh[1]), angle, offset);
+        for basis in [
+            BasisFlow::DoubleBodyHullTerms,
+            BasisFlow::DoubleBody(FreeSurfaceMesh::default()),
+        ] {
+            let settings = crate::solver::SolverSettings {
+                low_speed_basis_flow: basis,
+                ..Default::default()
+            };
+            let spec = floating_hemisphere_spec(settings, false, false);
+            let flow = basis_flow(&body, basis, settings.near_field_ratio)
+                .expect("flow")
+                .expect("double body");
+            let cut_flow = without_stem_m_terms(&body, &flow, stems, cut);
+            for (label, f) in [("as computed", &flow), ("zero at the stems", &cut_flow)] {
+                let (low, _) =
+                    solve_low_speed_with_flow(&body, &spec, (0.4f64 * 9.81).sqrt(), 180.0, 0.3, Some(f))
+                        .expect("solve");
+                for (name, m, wl) in [
+                    ("dA/dU", low.added_mass_d_speed, low.added_mass_d_speed_waterline),
+                    ("dB/dU", low.damping_d_speed, low.damping_d_speed_waterline),
+                ] {
+                    let big = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+                    let hull_only = matches!(basis, BasisFlow::DoubleBodyHullTerms);
+                    let defect =
+                        |i: usize, j: usize| m[i][j] + m[j][i] - if hull_only { wl[i][j] } else { 0.0 };
+                    let worst = (0..36).fold(0.0f64, |a, q| a.max(defect(q / 6, q % 6).abs()));
+                    println!(
+                        "{mesh:?} {angle}° {basis:?} m-terms {label} (cut {cut} m): {name} largest {big:.4e}, \
+                         residual {:.4}, surge–yaw {:.4}, sway–yaw {:.4}",
+                        worst / big,
+                        defect(0, 5) / big,
+                        defect(1, 5) / big
+                    );
+                }
+            }
+        }
+    }
 }

@@ -557,9 +557,12 @@ fn oblique_wigley_timman_newman_trace_study() {
 /// ring chords it off and the residual jumps with the angle (24 × 6 at the
 /// origin: 0.0066 / 0.045 / 0.49 (A) at 0 / 1 / 2°, 0.86 at 10°); with the
 /// patch it is smooth in the angle and falls with the mesh, observed 0.038 (A)
-/// / 0.023 (B) here (0.086 / 0.073 at 24 × 6, 0.013 / 0.022 at 48 × 12; B
-/// stays at 0.02–0.03 up to 72 × 18, independent of R_F 4–16 and of 8–12
-/// panels per wavelength: not traced). Asserted < 5e-2: a factor 2 above the
+/// / 0.023 (B) here in session 15, 0.026 / 0.021 after session 16 (0.070 /
+/// 0.070 at 24 × 6, 0.0039 / 0.021 at 48 × 12; B stays at 0.02–0.03 up to
+/// 72 × 18, independent of R_F 4–16 and of 8–12 panels per wavelength). B's
+/// part is the m-terms at the stems, which the cross flow turns round
+/// (H̄ ~ r^{−1.47}, not integrable; dd20t's `turned_wigley_stem_m_terms_study`,
+/// docs/theory/bem.md §7): not fixed. Asserted < 5e-2: a factor 2 above the
 /// observed, 10–20 below the unpatched sheet's at 2–10°.
 #[test]
 fn turned_wigley_timman_newman_holds_with_the_double_body_free_surface() {

@@ -341,6 +341,67 @@ fn forcing_on_images(
     })
 }
 
+/// The free-surface sheet of the m-terms in their weak form (dd20t; a study:
+/// `solve::MTerms::Weak`). The m-term potential of mode j is ψ_j = ψ̂_j
+/// (the uniform stream's data m̂_j, a bounded datum, solved on the hull) plus
+/// ψ̃_j = −u_j·∇φ̄ + χ_j, u_j the mode's displacement field (e_j, or
+/// e_{j−3} × x about the origin): −u_j·∇φ̄ is harmonic with ∂/∂n = m_j − m̂_j
+/// on the hull (Newman 1978 §3: the steady flow carried by the displaced
+/// body), so the singular Hessian of φ̄ at a sharp edge (the stems in a cross
+/// flow) never enters; χ_j has ∂χ_j/∂n = 0 on the hull and makes the sum
+/// meet the free-surface condition, (∂_z − K)χ_j = f_j ≡ (∂_z − K)(u_j·∇φ̄) on
+/// z = 0 (φ̄_z = 0 there):
+///
+/// ```text
+/// f₁ = −Kφ̄ₓ, f₂ = −Kφ̄_y, f₃ = φ̄_zz, f₄ = −φ̄_y + yφ̄_zz, f₅ = φ̄ₓ − xφ̄_zz, f₆ = −K(xφ̄_y − yφ̄ₓ).
+/// ```
+///
+/// A sheet of density s has (∂_z − K)φ = −s, so its density per unit τ (the
+/// m-term potentials carry −i/K_e, [`super::solve`]) is (i/K_e) f_j; the hull
+/// part of χ_j is the solve with −∂/∂n of the sheet's field. Six problems.
+pub(crate) fn m_term_sheet(
+    body: &BemBody,
+    mesh: &FreeSurfaceMesh,
+    flow: &DoubleBodyFlow,
+    settings: &SolverSettings,
+    k_e: f64,
+) -> Result<FreeSurfaceForcing> {
+    mesh.check()?;
+    let images = sheet_images(body);
+    let sheet = sheet_panels(body, mesh, k_e, &images)?;
+    let points: Vec<[f64; 3]> = sheet.elements.iter().map(|e| e.flat.centroid).collect();
+    let perms: Vec<Vec<usize>> = images.iter().map(|&g| mirror_permutation(body, g)).collect();
+    let steady = steady_field_on_sheet(body, flow, settings, &points, &images, &perms);
+    let scale = C::new(0.0, 1.0 / k_e);
+    let density = (0..6)
+        .map(|j| {
+            images
+                .iter()
+                .zip(&steady)
+                .flat_map(|(&g, steady)| {
+                    points.iter().zip(steady).map(move |(&xk, &[bx, by, bzz])| {
+                        let x = mirrored(g, xk);
+                        let f = match j {
+                            0 => -k_e * bx,
+                            1 => -k_e * by,
+                            2 => bzz,
+                            3 => -by + x[1] * bzz,
+                            4 => bx - x[0] * bzz,
+                            _ => -k_e * (x[0] * by - x[1] * bx),
+                        };
+                        scale * f
+                    })
+                })
+                .collect()
+        })
+        .collect();
+    Ok(FreeSurfaceForcing {
+        sheet,
+        images,
+        density,
+    })
+}
+
 /// The images of the sheet: the hull's planes of symmetry (its images, identity
 /// first), or the identity alone for a hull without.
 fn sheet_images(body: &BemBody) -> Vec<[f64; 2]> {

@@ -881,6 +881,83 @@ pub(crate) fn solve_low_speed_with_lid_rows(
     flow: Option<&DoubleBodyFlow>,
     lid_rows: LidRows,
 ) -> Result<(LowSpeedFrequency, LowSpeedField)> {
+    solve_low_speed_with_options(body, spec, w, flow, lid_rows, MTerms::Collocated)
+}
+
+/// How the double-body m-terms enter the O(τ) radiation problems
+/// (docs/theory/bem.md §7, "The m-terms at sharp edges"; dd20t).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum MTerms {
+    /// m_j = −(n·∇)(u_j·W) at the centroids as Neumann data, the convective
+    /// force by Tuck's theorem −ρU∫m_kφ: the model used. Non-integrable at a
+    /// sharp edge that the steady flow turns round (H̄ ~ r^{ν−2}).
+    Collocated,
+    /// The weak form ([`super::free_surface_forcing::m_term_sheet`]): the
+    /// uniform stream's m̂_j solved on the hull, −u_j·∇φ̄ added directly and
+    /// its free-surface defect as a sheet; the convective force in the direct
+    /// form ρU∫n_k W·∇φ. A study: the forces only (the velocity of −u_j·∇φ̄,
+    /// which the drift needs, is left out).
+    #[cfg_attr(not(test), allow(dead_code))]
+    Weak,
+}
+
+/// The weak m-terms' parts per radiation problem and element (full index,
+/// per unit τ): the sheet's χ field (panel means, as [`add_forcing`]) and
+/// (−i/K_e)(−u_j·∇φ̄) at the centroid.
+struct WeakMTerms {
+    sheet: Vec<Vec<(C, [C; 3])>>,
+    direct: Vec<Vec<C>>,
+}
+
+fn weak_m_terms(
+    body: &BemBody,
+    fs: FreeSurface,
+    settings: &crate::solver::SolverSettings,
+    flow: &DoubleBodyFlow,
+    k_e: f64,
+) -> Result<WeakMTerms> {
+    let mesh = match settings.low_speed_basis_flow {
+        BasisFlow::DoubleBody(mesh) => mesh,
+        _ => super::free_surface_forcing::FreeSurfaceMesh::default(),
+    };
+    let sheet = super::free_surface_forcing::m_term_sheet(body, &mesh, flow, settings, k_e)?;
+    let n = body.elements.len();
+    let mut fields = vec![vec![(ZERO, [ZERO; 3]); n]; 6];
+    add_forcing(body, fs, settings, &sheet, &mut fields);
+    let ne = body.n_elements();
+    let direct = (0..6)
+        .map(|j| {
+            (0..n)
+                .map(|i| {
+                    if i % ne >= body.n_body {
+                        return ZERO;
+                    }
+                    let v = flow.disturbance_velocity[i];
+                    let uv = if j < 3 {
+                        v[j]
+                    } else {
+                        crate::rankine::cross(body.elements[i].flat.centroid, v)[j - 3]
+                    };
+                    C::new(0.0, uv / k_e)
+                })
+                .collect()
+        })
+        .collect();
+    Ok(WeakMTerms {
+        sheet: fields,
+        direct,
+    })
+}
+
+/// [`solve_low_speed_with_lid_rows`] with the m-terms `m_terms`.
+fn solve_low_speed_with_options(
+    body: &BemBody,
+    spec: &AnalysisSpec,
+    w: (f64, f64, f64),
+    flow: Option<&DoubleBodyFlow>,
+    lid_rows: LidRows,
+    m_terms: MTerms,
+) -> Result<(LowSpeedFrequency, LowSpeedField)> {
     let (omega_rad_s, heading_deg, speed_m_s) = w;
     check_inputs(body, spec, omega_rad_s, speed_m_s)?;
     if flow.is_some() != (spec.settings.low_speed_basis_flow != BasisFlow::Uniform) {
@@ -933,15 +1010,38 @@ pub(crate) fn solve_low_speed_with_lid_rows(
         }
         _ => None,
     };
-    let mut rhs1 = first_order_rhs(body, k_e, &m, &g1);
+    let weak = match (m_terms, flow) {
+        (MTerms::Weak, Some(flow)) => Some(weak_m_terms(body, fs, &settings, flow, k_e)?),
+        _ => None,
+    };
+    let mut rhs1 = match &weak {
+        None => first_order_rhs(body, k_e, &m, &g1),
+        Some(wk) => {
+            let mut r = first_order_rhs(body, k_e, &m_terms_per_element(body, None), &g1);
+            for (rp, sp) in r.iter_mut().zip(&wk.sheet) {
+                for ((v, (_, gr)), el) in rp.iter_mut().zip(sp).zip(&body.elements) {
+                    let n = el.flat.normal;
+                    *v -= gr[0] * n[0] + gr[1] * n[1] + gr[2] * n[2];
+                }
+            }
+            r
+        }
+    };
     set_lid_rows(body, lid_rows, velocity_of(&sol0)?, &mut rhs1[6..]);
     let sol1 = solve_with_lid_rows(body, &inf, &rhs1)?;
     let (u0, u1) = (velocity_of(&sol0)?, velocity_of(&sol1)?);
     let np = rhs0.len();
     // the O(τ) part of problem p: the m-term solution (radiation) + the G₁ part
     let parts = |p: usize| -> Vec<usize> { if p < 6 { vec![p, 6 + p] } else { vec![6 + p] } };
-    let first_phi =
-        |p: usize, i: usize| -> C { parts(p).iter().map(|&q| sol1.potential[q][i]).sum::<C>() + g1[p][i].0 };
+    let weak_phi = |p: usize, i: usize| -> C {
+        match &weak {
+            Some(wk) if p < 6 => wk.sheet[p][i].0 + wk.direct[p][i],
+            _ => ZERO,
+        }
+    };
+    let first_phi = |p: usize, i: usize| -> C {
+        parts(p).iter().map(|&q| sol1.potential[q][i]).sum::<C>() + g1[p][i].0 + weak_phi(p, i)
+    };
     let potential: Vec<Vec<C>> = (0..np)
         .map(|p| {
             (0..body.elements.len())
@@ -955,7 +1055,11 @@ pub(crate) fn solve_low_speed_with_lid_rows(
                 .map(|i| {
                     std::array::from_fn(|c| {
                         let v1: C = parts(p).iter().map(|&q| u1[q][i][c]).sum();
-                        u0[p][i][c] + (v1 + g1[p][i].1[c]) * tau
+                        let vw = match &weak {
+                            Some(wk) if p < 6 => wk.sheet[p][i].1[c],
+                            _ => ZERO,
+                        };
+                        u0[p][i][c] + (v1 + g1[p][i].1[c] + vw) * tau
                     })
                 })
                 .collect()
@@ -967,7 +1071,14 @@ pub(crate) fn solve_low_speed_with_lid_rows(
     let force = |p: usize| -> ([C; 6], [C; 6]) {
         let f0 = surface_integral(body, |i| sol0.potential[p][i]);
         let f1 = surface_integral(body, |i| first_phi(p, i));
-        let conv = tuck_integral(body, &m, |i| sol0.potential[p][i]);
+        let conv = match (&weak, flow) {
+            // ∫m_kφ = −∫n_k W·∇φ (Tuck's theorem read backwards: the direct form)
+            (Some(_), Some(flow)) => surface_integral(body, |i| {
+                let w = flow.steady_velocity(i);
+                -(0..3).map(|c| u0[p][i][c] * w[c]).sum::<C>()
+            }),
+            _ => tuck_integral(body, &m, |i| sol0.potential[p][i]),
+        };
         let zeroth = f0.map(|v| iwr * v);
         let first: [C; 6] = std::array::from_fn(|kk| iwr * f1[kk] - conv[kk] * (rho * g / we));
         (zeroth, first)
@@ -1335,10 +1446,21 @@ mod tests {
         } else {
             [1.0, 0.5]
         };
-        let (body, stems) = turned_wigley((mesh[0], mesh[1]), angle, offset);
+        let (body, stems) = if std::env::var("DD20T_HEMI").is_ok() {
+            (
+                super::super::test_bodies::quarter_hemisphere(mesh[0], mesh[1], false),
+                [[9.0, 9.0]; 2],
+            )
+        } else {
+            turned_wigley((mesh[0], mesh[1]), angle, offset)
+        };
+        let rf: f64 = var("DD20T_RF", "8").parse().expect("R_F");
         for basis in [
             BasisFlow::DoubleBodyHullTerms,
-            BasisFlow::DoubleBody(FreeSurfaceMesh::default()),
+            BasisFlow::DoubleBody(FreeSurfaceMesh {
+                outer_radius_over_waterline: rf,
+                ..FreeSurfaceMesh::default()
+            }),
         ] {
             let settings = crate::solver::SolverSettings {
                 low_speed_basis_flow: basis,
@@ -1349,10 +1471,14 @@ mod tests {
                 .expect("flow")
                 .expect("double body");
             let cut_flow = without_stem_m_terms(&body, &flow, stems, cut);
-            for (label, f) in [("as computed", &flow), ("zero at the stems", &cut_flow)] {
+            for (label, f, mt) in [
+                ("as computed", &flow, MTerms::Collocated),
+                ("zero at the stems", &cut_flow, MTerms::Collocated),
+                ("in the weak form", &flow, MTerms::Weak),
+            ] {
+                let w = ((0.4f64 * 9.81).sqrt(), 180.0, 0.3);
                 let (low, _) =
-                    solve_low_speed_with_flow(&body, &spec, (0.4f64 * 9.81).sqrt(), 180.0, 0.3, Some(f))
-                        .expect("solve");
+                    solve_low_speed_with_options(&body, &spec, w, Some(f), LidRows::Zero, mt).expect("solve");
                 for (name, m, wl) in [
                     ("dA/dU", low.added_mass_d_speed, low.added_mass_d_speed_waterline),
                     ("dB/dU", low.damping_d_speed, low.damping_d_speed_waterline),
@@ -1369,6 +1495,11 @@ mod tests {
                         defect(0, 5) / big,
                         defect(1, 5) / big
                     );
+                    if std::env::var("DD20T_PRINT").is_ok() {
+                        for row in m {
+                            println!("  {:?}", row.map(|v| (v / big * 1e4).round() / 1e4));
+                        }
+                    }
                 }
             }
         }

@@ -359,12 +359,16 @@ fn forcing_on_images(
 /// A sheet of density s has (∂_z − K)φ = −s, so its density per unit τ (the
 /// m-term potentials carry −i/K_e, [`super::solve`]) is (i/K_e) f_j; the hull
 /// part of χ_j is the solve with −∂/∂n of the sheet's field. Six problems.
+/// `extra(j, x)` is added to f_j at x on z = 0: (∂_z − K)E_j of the far
+/// dipole E_j a caller takes out of u_j·∇φ̄ and puts back with the
+/// free-surface Green function (the rotation modes' r⁻² tail, `solve`).
 pub(crate) fn m_term_sheet(
     body: &BemBody,
     mesh: &FreeSurfaceMesh,
     flow: &DoubleBodyFlow,
     settings: &SolverSettings,
     k_e: f64,
+    extra: &dyn Fn(usize, [f64; 3]) -> f64,
 ) -> Result<FreeSurfaceForcing> {
     mesh.check()?;
     let images = sheet_images(body);
@@ -389,7 +393,7 @@ pub(crate) fn m_term_sheet(
                             4 => bx - x[0] * bzz,
                             _ => -k_e * (x[0] * by - x[1] * bx),
                         };
-                        scale * f
+                        scale * (f + extra(j, x))
                     })
                 })
                 .collect()

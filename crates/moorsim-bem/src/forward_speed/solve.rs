@@ -895,8 +895,10 @@ pub(crate) enum MTerms {
     /// The weak form ([`super::free_surface_forcing::m_term_sheet`]): the
     /// uniform stream's m̂_j solved on the hull, −u_j·∇φ̄ added directly and
     /// its free-surface defect as a sheet; the convective force in the direct
-    /// form ρU∫n_k W·∇φ. A study: the forces only (the velocity of −u_j·∇φ̄,
-    /// which the drift needs, is left out).
+    /// form ρU∫n_k W·∇φ; the rotation modes' far dipole of −u_j·∇φ̄ taken
+    /// out and put back with G₀ ([`rotation_dipoles`]). A study, not accurate
+    /// yet (docs/theory/bem.md §7): the forces only (the velocity of
+    /// −u_j·∇φ̄, which the drift needs, is left out).
     #[cfg_attr(not(test), allow(dead_code))]
     Weak,
 }
@@ -920,11 +922,41 @@ fn weak_m_terms(
         BasisFlow::DoubleBody(mesh) => mesh,
         _ => super::free_surface_forcing::FreeSurfaceMesh::default(),
     };
-    let sheet = super::free_surface_forcing::m_term_sheet(body, &mesh, flow, settings, k_e)?;
+    let pairs = rotation_dipoles(body, flow);
+    // (∂_z − K)E at z = 0 of the pair: ∂_z(1/|x − s|) = s_z/|x − s|³ there
+    let extra = |j: usize, x: [f64; 3]| -> f64 {
+        let Some(pair) = j.checked_sub(3).and_then(|a| pairs[a].as_ref()) else {
+            return 0.0;
+        };
+        let term = |s: [f64; 3]| {
+            let r = crate::rankine::norm(crate::rankine::sub(x, s));
+            s[2] / (r * r * r) - k_e / r
+        };
+        pair.q * (term(pair.plus) - term(pair.minus))
+    };
+    let sheet = super::free_surface_forcing::m_term_sheet(body, &mesh, flow, settings, k_e, &extra)?;
     let n = body.elements.len();
     let mut fields = vec![vec![(ZERO, [ZERO; 3]); n]; 6];
     add_forcing(body, fs, settings, &sheet, &mut fields);
     let ne = body.n_elements();
+    // E^{FS} − E of the pairs, per unit τ (−i/K_e), at the centroids
+    for (a, pair) in pairs.iter().enumerate() {
+        let Some(pair) = pair else { continue };
+        for (i, f) in fields[3 + a]
+            .iter_mut()
+            .enumerate()
+            .filter(|(i, _)| i % ne < body.n_body)
+        {
+            let x = body.elements[i].flat.centroid;
+            let (vp, gp) = regular_source_field(k_e, x, pair.plus);
+            let (vm, gm) = regular_source_field(k_e, x, pair.minus);
+            let c = C::new(0.0, -pair.q / k_e);
+            f.0 += c * (vp - vm);
+            for d in 0..3 {
+                f.1[d] += c * (gp[d] - gm[d]);
+            }
+        }
+    }
     let direct = (0..6)
         .map(|j| {
             (0..n)
@@ -947,6 +979,77 @@ fn weak_m_terms(
         sheet: fields,
         direct,
     })
+}
+
+/// A pair of Rankine sources q/|x − x₊| − q/|x − x₋| inside the hull: the far
+/// dipole of a rotation mode's −(e_a × x)·∇φ̄ ([`rotation_dipoles`]).
+struct SourcePair {
+    plus: [f64; 3],
+    minus: [f64; 3],
+    q: f64,
+}
+
+/// Far away φ̄ ≈ D·x/r³ with D_h = −(1/2π)∫σ̄ξ_h dS (the wall images double the
+/// horizontal moment, cancel the vertical one), so −(e_a × x)·∇φ̄ ≈ −P_a·x/r³,
+/// P_a = D × e_a: per rotation mode a pair of sources at x₀ ± εP̂ (x₀ the hull
+/// panels' area-weighted centroid, ε a tenth of its depth) with that moment,
+/// 2qε = −|P_a|; None where P_a vanishes.
+fn rotation_dipoles(body: &BemBody, flow: &DoubleBodyFlow) -> [Option<SourcePair>; 3] {
+    let ne = body.n_elements();
+    let (mut d, mut x0, mut area) = ([0.0; 3], [0.0; 3], 0.0);
+    for (i, el) in body
+        .elements
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| i % ne < body.n_body)
+    {
+        let (c, a) = (el.flat.centroid, el.flat.area);
+        for h in 0..2 {
+            d[h] -= flow.sigma[i] * a * c[h] / (2.0 * std::f64::consts::PI);
+        }
+        for q in 0..3 {
+            x0[q] += a * c[q];
+        }
+        area += a;
+    }
+    let x0 = x0.map(|v| v / area);
+    let eps = 0.1 * x0[2].abs();
+    std::array::from_fn(|a| {
+        let mut e = [0.0; 3];
+        e[a] = 1.0;
+        let p = crate::rankine::cross(d, e);
+        let size = crate::rankine::norm(p);
+        (size > 1e-12 && eps > 0.0).then(|| SourcePair {
+            plus: std::array::from_fn(|q| x0[q] + eps * p[q] / size),
+            minus: std::array::from_fn(|q| x0[q] - eps * p[q] / size),
+            q: -size / (2.0 * eps),
+        })
+    })
+}
+
+/// G₀ − 1/|x − s| of a unit point source at `s` (deep water, K = `k_e`) and
+/// its gradient at `x`: 1/|x − s′| + G_w, regular in the fluid.
+fn regular_source_field(k_e: f64, x: [f64; 3], s: [f64; 3]) -> (C, [C; 3]) {
+    let img = [s[0], s[1], -s[2]];
+    let d = crate::rankine::sub(x, img);
+    let r = crate::rankine::norm(d);
+    let (dx, dy) = (x[0] - s[0], x[1] - s[1]);
+    let rh = dx.hypot(dy);
+    let w = crate::green::deep::wave_part(k_e, rh, x[2] + s[2]);
+    let (cx, cy) = if rh > 1e-300 {
+        (dx / rh, dy / rh)
+    } else {
+        (0.0, 0.0)
+    };
+    let r3 = r * r * r;
+    (
+        C::new(1.0 / r, 0.0) + w.g,
+        [
+            C::new(-d[0] / r3, 0.0) + w.dg_dr * cx,
+            C::new(-d[1] / r3, 0.0) + w.dg_dr * cy,
+            C::new(-d[2] / r3, 0.0) + w.dg_dv,
+        ],
+    )
 }
 
 /// [`solve_low_speed_with_lid_rows`] with the m-terms `m_terms`.

@@ -463,15 +463,25 @@ fn oblique_wigley_timman_newman_study() {
 /// The full Wigley mesh of the tests above (`along` × `girth` per half, no
 /// symmetry used) turned by `angle_deg` about z and moved by `offset_m`, free,
 /// with the double-body flow and its free-surface forcing (R_F, panels per
-/// wavelength): the O(τ) solve at kL ≈ 4, U = 0.3 m/s, head seas.
+/// wavelength): the O(τ) solve at kL ≈ 4, U = 0.3 m/s, head seas. `graded`:
+/// the stations graded towards the stems (dd20t's study), else uniform in x.
 fn turned_wigley_double_body(
-    (along, girth): (usize, usize),
+    (along, girth, graded): (usize, usize, bool),
     angle_deg: f64,
     offset_m: [f64; 2],
     (rf, ppw): (f64, f64),
 ) -> moorsim_bem::forward_speed::LowSpeedFrequency {
     use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
-    let half = moorsim_mesh::generators::wigley(10.0, 1.0, 0.625, along, girth, true).expect("mesh");
+    let mut half = moorsim_mesh::generators::wigley(10.0, 1.0, 0.625, along, girth, true).expect("mesh");
+    if graded {
+        // x = (L/2) sin(πs/2) for the generator's uniform s = 2x/L: panels
+        // graded towards the stems, the offsets y(x, z) recomputed
+        for v in &mut half.vertices {
+            let x = 5.0 * (0.5 * PI * v[0] / 5.0).sin();
+            v[1] = 0.5 * (1.0 - (x / 5.0).powi(2)) * (1.0 - (v[2] / 0.625).powi(2));
+            v[0] = x;
+        }
+    }
     let mut full = half.full();
     let (sa, ca) = angle_deg.to_radians().sin_cos();
     for v in &mut full.vertices {
@@ -497,7 +507,9 @@ fn turned_wigley_double_body(
 /// Study (issue 17, dd18t): where the turned Wigley hull's Timman–Newman
 /// residual comes from ([`turned_wigley_double_body`]): `DD18T_ANGLE` degrees
 /// (default 30), `DD18T_OFFSET=x,y` (1.0,0.5 m), `DD18T_WMESH=along,girth`
-/// per half (24,6), `DD18T_RF` (8), `DD18T_PPW` (8); prints the residual and
+/// per half (24,6), `DD18T_RF` (8), `DD18T_PPW` (8), `DD20T_GRADED` (set:
+/// stations graded towards the stems); prints the residual, the uniform
+/// stream's waterline prediction and
 /// m_kj + m_jk beside m_kj per entry (of the largest entry of m). Run with
 /// `--ignored --exact … --nocapture`.
 #[test]
@@ -506,17 +518,27 @@ fn oblique_wigley_timman_newman_trace_study() {
     let env = crate::forward_speed_far::dd17j_env;
     let (m, off) = (env("DD18T_WMESH", "24,6"), env("DD18T_OFFSET", "1.0,0.5"));
     let low = turned_wigley_double_body(
-        (m[0] as usize, m[1] as usize),
+        (
+            m[0] as usize,
+            m[1] as usize,
+            std::env::var("DD20T_GRADED").is_ok(),
+        ),
         env("DD18T_ANGLE", "30")[0],
         [off[0], off[1]],
         (env("DD18T_RF", "8")[0], env("DD18T_PPW", "8")[0]),
     );
-    for (name, m) in [("dA/dU", low.added_mass_d_speed), ("dB/dU", low.damping_d_speed)] {
+    for (name, m, wl) in [
+        ("dA/dU", low.added_mass_d_speed, low.added_mass_d_speed_waterline),
+        ("dB/dU", low.damping_d_speed, low.damping_d_speed_waterline),
+    ] {
         let big = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
         println!(
             "oblique Wigley {name}: residual {:.4} of the largest entry {big:.4e}",
             timman_newman_residual(&m) / big
         );
+        for i in 0..6 {
+            println!("  wl {:?}", wl[i].map(|v| (v / big * 1e4).round() / 1e4));
+        }
         for i in 0..6 {
             let row: Vec<f64> = (0..6)
                 .map(|j| ((m[i][j] + m[j][i]) / big * 1e4).round() / 1e4)
@@ -535,13 +557,16 @@ fn oblique_wigley_timman_newman_trace_study() {
 /// ring chords it off and the residual jumps with the angle (24 × 6 at the
 /// origin: 0.0066 / 0.045 / 0.49 (A) at 0 / 1 / 2°, 0.86 at 10°); with the
 /// patch it is smooth in the angle and falls with the mesh, observed 0.038 (A)
-/// / 0.023 (B) here (0.086 / 0.073 at 24 × 6, 0.013 / 0.022 at 48 × 12; B
-/// stays at 0.02–0.03 up to 72 × 18, independent of R_F 4–16 and of 8–12
-/// panels per wavelength: not traced). Asserted < 5e-2: a factor 2 above the
+/// / 0.023 (B) here in session 15, 0.026 / 0.021 after session 16 (0.070 /
+/// 0.070 at 24 × 6, 0.0039 / 0.021 at 48 × 12; B stays at 0.02–0.03 up to
+/// 72 × 18, independent of R_F 4–16 and of 8–12 panels per wavelength). B's
+/// part is the m-terms at the stems, which the cross flow turns round
+/// (H̄ ~ r^{−1.47}, not integrable; dd20t's `turned_wigley_stem_m_terms_study`,
+/// docs/theory/bem.md §7): not fixed. Asserted < 5e-2: a factor 2 above the
 /// observed, 10–20 below the unpatched sheet's at 2–10°.
 #[test]
 fn turned_wigley_timman_newman_holds_with_the_double_body_free_surface() {
-    let low = turned_wigley_double_body((36, 9), 30.0, [1.0, 0.5], (8.0, 8.0));
+    let low = turned_wigley_double_body((36, 9, false), 30.0, [1.0, 0.5], (8.0, 8.0));
     for (name, m) in [("dA/dU", low.added_mass_d_speed), ("dB/dU", low.damping_d_speed)] {
         let big = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
         let tn = timman_newman_residual(&m);

@@ -881,6 +881,186 @@ pub(crate) fn solve_low_speed_with_lid_rows(
     flow: Option<&DoubleBodyFlow>,
     lid_rows: LidRows,
 ) -> Result<(LowSpeedFrequency, LowSpeedField)> {
+    solve_low_speed_with_options(body, spec, w, flow, lid_rows, MTerms::Collocated)
+}
+
+/// How the double-body m-terms enter the O(τ) radiation problems
+/// (docs/theory/bem.md §7, "The m-terms at sharp edges"; dd20t).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum MTerms {
+    /// m_j = −(n·∇)(u_j·W) at the centroids as Neumann data, the convective
+    /// force by Tuck's theorem −ρU∫m_kφ: the model used. Non-integrable at a
+    /// sharp edge that the steady flow turns round (H̄ ~ r^{ν−2}).
+    Collocated,
+    /// The weak form ([`super::free_surface_forcing::m_term_sheet`]): the
+    /// uniform stream's m̂_j solved on the hull, −u_j·∇φ̄ added directly and
+    /// its free-surface defect as a sheet; the convective force in the direct
+    /// form ρU∫n_k W·∇φ; the rotation modes' far dipole of −u_j·∇φ̄ taken
+    /// out and put back with G₀ ([`rotation_dipoles`]). A study, not accurate
+    /// yet (docs/theory/bem.md §7): the forces only (the velocity of
+    /// −u_j·∇φ̄, which the drift needs, is left out).
+    #[cfg_attr(not(test), allow(dead_code))]
+    Weak,
+}
+
+/// The weak m-terms' parts per radiation problem and element (full index,
+/// per unit τ): the sheet's χ field (panel means, as [`add_forcing`]) and
+/// (−i/K_e)(−u_j·∇φ̄) at the centroid.
+struct WeakMTerms {
+    sheet: Vec<Vec<(C, [C; 3])>>,
+    direct: Vec<Vec<C>>,
+}
+
+fn weak_m_terms(
+    body: &BemBody,
+    fs: FreeSurface,
+    settings: &crate::solver::SolverSettings,
+    flow: &DoubleBodyFlow,
+    k_e: f64,
+) -> Result<WeakMTerms> {
+    let mesh = match settings.low_speed_basis_flow {
+        BasisFlow::DoubleBody(mesh) => mesh,
+        _ => super::free_surface_forcing::FreeSurfaceMesh::default(),
+    };
+    let pairs = rotation_dipoles(body, flow);
+    // (∂_z − K)E at z = 0 of the pair: ∂_z(1/|x − s|) = s_z/|x − s|³ there
+    let extra = |j: usize, x: [f64; 3]| -> f64 {
+        let Some(pair) = j.checked_sub(3).and_then(|a| pairs[a].as_ref()) else {
+            return 0.0;
+        };
+        let term = |s: [f64; 3]| {
+            let r = crate::rankine::norm(crate::rankine::sub(x, s));
+            s[2] / (r * r * r) - k_e / r
+        };
+        pair.q * (term(pair.plus) - term(pair.minus))
+    };
+    let sheet = super::free_surface_forcing::m_term_sheet(body, &mesh, flow, settings, k_e, &extra)?;
+    let n = body.elements.len();
+    let mut fields = vec![vec![(ZERO, [ZERO; 3]); n]; 6];
+    add_forcing(body, fs, settings, &sheet, &mut fields);
+    let ne = body.n_elements();
+    // E^{FS} − E of the pairs, per unit τ (−i/K_e), at the centroids
+    for (a, pair) in pairs.iter().enumerate() {
+        let Some(pair) = pair else { continue };
+        for (i, f) in fields[3 + a]
+            .iter_mut()
+            .enumerate()
+            .filter(|(i, _)| i % ne < body.n_body)
+        {
+            let x = body.elements[i].flat.centroid;
+            let (vp, gp) = regular_source_field(k_e, x, pair.plus);
+            let (vm, gm) = regular_source_field(k_e, x, pair.minus);
+            let c = C::new(0.0, -pair.q / k_e);
+            f.0 += c * (vp - vm);
+            for d in 0..3 {
+                f.1[d] += c * (gp[d] - gm[d]);
+            }
+        }
+    }
+    let direct = (0..6)
+        .map(|j| {
+            (0..n)
+                .map(|i| {
+                    if i % ne >= body.n_body {
+                        return ZERO;
+                    }
+                    let v = flow.disturbance_velocity[i];
+                    let uv = if j < 3 {
+                        v[j]
+                    } else {
+                        crate::rankine::cross(body.elements[i].flat.centroid, v)[j - 3]
+                    };
+                    C::new(0.0, uv / k_e)
+                })
+                .collect()
+        })
+        .collect();
+    Ok(WeakMTerms {
+        sheet: fields,
+        direct,
+    })
+}
+
+/// A pair of Rankine sources q/|x − x₊| − q/|x − x₋| inside the hull: the far
+/// dipole of a rotation mode's −(e_a × x)·∇φ̄ ([`rotation_dipoles`]).
+struct SourcePair {
+    plus: [f64; 3],
+    minus: [f64; 3],
+    q: f64,
+}
+
+/// Far away φ̄ ≈ D·x/r³ with D_h = −(1/2π)∫σ̄ξ_h dS (the wall images double the
+/// horizontal moment, cancel the vertical one), so −(e_a × x)·∇φ̄ ≈ −P_a·x/r³,
+/// P_a = D × e_a: per rotation mode a pair of sources at x₀ ± εP̂ (x₀ the hull
+/// panels' area-weighted centroid, ε a tenth of its depth) with that moment,
+/// 2qε = −|P_a|; None where P_a vanishes.
+fn rotation_dipoles(body: &BemBody, flow: &DoubleBodyFlow) -> [Option<SourcePair>; 3] {
+    let ne = body.n_elements();
+    let (mut d, mut x0, mut area) = ([0.0; 3], [0.0; 3], 0.0);
+    for (i, el) in body
+        .elements
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| i % ne < body.n_body)
+    {
+        let (c, a) = (el.flat.centroid, el.flat.area);
+        for h in 0..2 {
+            d[h] -= flow.sigma[i] * a * c[h] / (2.0 * std::f64::consts::PI);
+        }
+        for q in 0..3 {
+            x0[q] += a * c[q];
+        }
+        area += a;
+    }
+    let x0 = x0.map(|v| v / area);
+    let eps = 0.1 * x0[2].abs();
+    std::array::from_fn(|a| {
+        let mut e = [0.0; 3];
+        e[a] = 1.0;
+        let p = crate::rankine::cross(d, e);
+        let size = crate::rankine::norm(p);
+        (size > 1e-12 && eps > 0.0).then(|| SourcePair {
+            plus: std::array::from_fn(|q| x0[q] + eps * p[q] / size),
+            minus: std::array::from_fn(|q| x0[q] - eps * p[q] / size),
+            q: -size / (2.0 * eps),
+        })
+    })
+}
+
+/// G₀ − 1/|x − s| of a unit point source at `s` (deep water, K = `k_e`) and
+/// its gradient at `x`: 1/|x − s′| + G_w, regular in the fluid.
+fn regular_source_field(k_e: f64, x: [f64; 3], s: [f64; 3]) -> (C, [C; 3]) {
+    let img = [s[0], s[1], -s[2]];
+    let d = crate::rankine::sub(x, img);
+    let r = crate::rankine::norm(d);
+    let (dx, dy) = (x[0] - s[0], x[1] - s[1]);
+    let rh = dx.hypot(dy);
+    let w = crate::green::deep::wave_part(k_e, rh, x[2] + s[2]);
+    let (cx, cy) = if rh > 1e-300 {
+        (dx / rh, dy / rh)
+    } else {
+        (0.0, 0.0)
+    };
+    let r3 = r * r * r;
+    (
+        C::new(1.0 / r, 0.0) + w.g,
+        [
+            C::new(-d[0] / r3, 0.0) + w.dg_dr * cx,
+            C::new(-d[1] / r3, 0.0) + w.dg_dr * cy,
+            C::new(-d[2] / r3, 0.0) + w.dg_dv,
+        ],
+    )
+}
+
+/// [`solve_low_speed_with_lid_rows`] with the m-terms `m_terms`.
+fn solve_low_speed_with_options(
+    body: &BemBody,
+    spec: &AnalysisSpec,
+    w: (f64, f64, f64),
+    flow: Option<&DoubleBodyFlow>,
+    lid_rows: LidRows,
+    m_terms: MTerms,
+) -> Result<(LowSpeedFrequency, LowSpeedField)> {
     let (omega_rad_s, heading_deg, speed_m_s) = w;
     check_inputs(body, spec, omega_rad_s, speed_m_s)?;
     if flow.is_some() != (spec.settings.low_speed_basis_flow != BasisFlow::Uniform) {
@@ -933,15 +1113,38 @@ pub(crate) fn solve_low_speed_with_lid_rows(
         }
         _ => None,
     };
-    let mut rhs1 = first_order_rhs(body, k_e, &m, &g1);
+    let weak = match (m_terms, flow) {
+        (MTerms::Weak, Some(flow)) => Some(weak_m_terms(body, fs, &settings, flow, k_e)?),
+        _ => None,
+    };
+    let mut rhs1 = match &weak {
+        None => first_order_rhs(body, k_e, &m, &g1),
+        Some(wk) => {
+            let mut r = first_order_rhs(body, k_e, &m_terms_per_element(body, None), &g1);
+            for (rp, sp) in r.iter_mut().zip(&wk.sheet) {
+                for ((v, (_, gr)), el) in rp.iter_mut().zip(sp).zip(&body.elements) {
+                    let n = el.flat.normal;
+                    *v -= gr[0] * n[0] + gr[1] * n[1] + gr[2] * n[2];
+                }
+            }
+            r
+        }
+    };
     set_lid_rows(body, lid_rows, velocity_of(&sol0)?, &mut rhs1[6..]);
     let sol1 = solve_with_lid_rows(body, &inf, &rhs1)?;
     let (u0, u1) = (velocity_of(&sol0)?, velocity_of(&sol1)?);
     let np = rhs0.len();
     // the O(τ) part of problem p: the m-term solution (radiation) + the G₁ part
     let parts = |p: usize| -> Vec<usize> { if p < 6 { vec![p, 6 + p] } else { vec![6 + p] } };
-    let first_phi =
-        |p: usize, i: usize| -> C { parts(p).iter().map(|&q| sol1.potential[q][i]).sum::<C>() + g1[p][i].0 };
+    let weak_phi = |p: usize, i: usize| -> C {
+        match &weak {
+            Some(wk) if p < 6 => wk.sheet[p][i].0 + wk.direct[p][i],
+            _ => ZERO,
+        }
+    };
+    let first_phi = |p: usize, i: usize| -> C {
+        parts(p).iter().map(|&q| sol1.potential[q][i]).sum::<C>() + g1[p][i].0 + weak_phi(p, i)
+    };
     let potential: Vec<Vec<C>> = (0..np)
         .map(|p| {
             (0..body.elements.len())
@@ -955,7 +1158,11 @@ pub(crate) fn solve_low_speed_with_lid_rows(
                 .map(|i| {
                     std::array::from_fn(|c| {
                         let v1: C = parts(p).iter().map(|&q| u1[q][i][c]).sum();
-                        u0[p][i][c] + (v1 + g1[p][i].1[c]) * tau
+                        let vw = match &weak {
+                            Some(wk) if p < 6 => wk.sheet[p][i].1[c],
+                            _ => ZERO,
+                        };
+                        u0[p][i][c] + (v1 + g1[p][i].1[c] + vw) * tau
                     })
                 })
                 .collect()
@@ -967,7 +1174,14 @@ pub(crate) fn solve_low_speed_with_lid_rows(
     let force = |p: usize| -> ([C; 6], [C; 6]) {
         let f0 = surface_integral(body, |i| sol0.potential[p][i]);
         let f1 = surface_integral(body, |i| first_phi(p, i));
-        let conv = tuck_integral(body, &m, |i| sol0.potential[p][i]);
+        let conv = match (&weak, flow) {
+            // ∫m_kφ = −∫n_k W·∇φ (Tuck's theorem read backwards: the direct form)
+            (Some(_), Some(flow)) => surface_integral(body, |i| {
+                let w = flow.steady_velocity(i);
+                -(0..3).map(|c| u0[p][i][c] * w[c]).sum::<C>()
+            }),
+            _ => tuck_integral(body, &m, |i| sol0.potential[p][i]),
+        };
         let zeroth = f0.map(|v| iwr * v);
         let first: [C; 6] = std::array::from_fn(|kk| iwr * f1[kk] - conv[kk] * (rho * g / we));
         (zeroth, first)
@@ -1257,6 +1471,139 @@ mod tests {
                     a[2][2] / ba,
                     b[2][2] / bb
                 );
+            }
+        }
+    }
+
+    /// The Wigley hull L = 10 m, B = 1 m, T = 0.625 m (`along` × `girth` per
+    /// half), full mesh, turned by `angle_deg` about z and moved by `offset_m`
+    /// (tests/forward_speed.rs' `turned_wigley_double_body`), and its two stems
+    /// (the ends of the waterline, x = ±L/2 turned and moved).
+    fn turned_wigley(
+        (along, girth): (usize, usize),
+        angle_deg: f64,
+        offset_m: [f64; 2],
+    ) -> (BemBody, [[f64; 2]; 2]) {
+        let half = moorsim_mesh::generators::wigley(10.0, 1.0, 0.625, along, girth, true).expect("mesh");
+        let mut full = half.full();
+        let (sa, ca) = angle_deg.to_radians().sin_cos();
+        let turn = |x: f64, y: f64| [ca * x - sa * y + offset_m[0], sa * x + ca * y + offset_m[1]];
+        for v in &mut full.vertices {
+            let [x, y] = turn(v[0], v[1]);
+            *v = [x, y, v[2]];
+        }
+        (
+            BemBody::new(&full, None).expect("body"),
+            [turn(5.0, 0.0), turn(-5.0, 0.0)],
+        )
+    }
+
+    /// `flow` with its m-terms zeroed on the panels whose centroid lies within
+    /// `cut_m` (horizontally) of a stem: there W = −x̂ + ∇φ̄ is set to 0 and the
+    /// Hessian to 0, so m = (−Hn, x × m − n × W) = 0; σ̄ (the sheet's φ̄) is kept.
+    fn without_stem_m_terms(
+        body: &BemBody,
+        flow: &DoubleBodyFlow,
+        stems: [[f64; 2]; 2],
+        cut_m: f64,
+    ) -> DoubleBodyFlow {
+        let mut out = flow.clone();
+        for (i, el) in body.elements.iter().enumerate() {
+            let c = el.flat.centroid;
+            if stems.iter().any(|s| (c[0] - s[0]).hypot(c[1] - s[1]) < cut_m) {
+                out.disturbance_velocity[i] = [1.0, 0.0, 0.0];
+                out.hessian[i] = [[0.0; 3]; 3];
+            }
+        }
+        out
+    }
+
+    /// Study (issue 17, dd20t): where the turned Wigley hull's Timman–Newman
+    /// residual of ∂B/∂U lives. The hull of `turned_wigley` (`DD20T_WMESH`
+    /// along,girth per half, default 36,9; `DD20T_ANGLE` degrees, default 30;
+    /// moved to (1.0, 0.5) m, or to the origin with `DD20T_ORIGIN`), kL ≈ 4,
+    /// U = 0.3 m/s, head seas, per basis flow — the double body's hull terms
+    /// alone (`DoubleBodyHullTerms`: m-terms and Tuck's convective force, whose
+    /// symmetric part is the source method's discrete reciprocity error for the
+    /// datum m, plus the G₁ part, whose symmetric part is the waterline
+    /// prediction, subtracted) and with the sheet (`DoubleBody`) — with the
+    /// m-terms as computed and zeroed within `DD20T_CUT` m (default 0.3) of the
+    /// two stems ([`without_stem_m_terms`]). Prints per case the largest entry
+    /// of ∂A/∂U, ∂B/∂U, the residual max |m_kj + m_jk − wl_kj| (wl = 0 with the
+    /// sheet, which cancels it) and its surge–yaw and sway–yaw entries, of the
+    /// largest entry. Run with `--ignored --nocapture` (1–4 s CPU per mesh).
+    #[test]
+    #[ignore = "study: the turned Wigley hull's stems in the hull terms, dd20t"]
+    fn turned_wigley_stem_m_terms_study() {
+        use super::super::free_surface_forcing::FreeSurfaceMesh;
+        use super::super::test_bodies::floating_hemisphere_spec;
+        let var = |k: &str, d: &str| std::env::var(k).unwrap_or_else(|_| d.to_string());
+        let mesh: Vec<usize> = var("DD20T_WMESH", "36,9")
+            .split(',')
+            .map(|v| v.parse().expect("mesh"))
+            .collect();
+        let angle: f64 = var("DD20T_ANGLE", "30").parse().expect("angle");
+        let cut: f64 = var("DD20T_CUT", "0.3").parse().expect("cut");
+        let offset = if std::env::var("DD20T_ORIGIN").is_ok() {
+            [0.0; 2]
+        } else {
+            [1.0, 0.5]
+        };
+        let (body, stems) = if std::env::var("DD20T_HEMI").is_ok() {
+            (
+                super::super::test_bodies::quarter_hemisphere(mesh[0], mesh[1], false),
+                [[9.0, 9.0]; 2],
+            )
+        } else {
+            turned_wigley((mesh[0], mesh[1]), angle, offset)
+        };
+        let rf: f64 = var("DD20T_RF", "8").parse().expect("R_F");
+        for basis in [
+            BasisFlow::DoubleBodyHullTerms,
+            BasisFlow::DoubleBody(FreeSurfaceMesh {
+                outer_radius_over_waterline: rf,
+                ..FreeSurfaceMesh::default()
+            }),
+        ] {
+            let settings = crate::solver::SolverSettings {
+                low_speed_basis_flow: basis,
+                ..Default::default()
+            };
+            let spec = floating_hemisphere_spec(settings, false, false);
+            let flow = basis_flow(&body, basis, settings.near_field_ratio)
+                .expect("flow")
+                .expect("double body");
+            let cut_flow = without_stem_m_terms(&body, &flow, stems, cut);
+            for (label, f, mt) in [
+                ("as computed", &flow, MTerms::Collocated),
+                ("zero at the stems", &cut_flow, MTerms::Collocated),
+                ("in the weak form", &flow, MTerms::Weak),
+            ] {
+                let w = ((0.4f64 * 9.81).sqrt(), 180.0, 0.3);
+                let (low, _) =
+                    solve_low_speed_with_options(&body, &spec, w, Some(f), LidRows::Zero, mt).expect("solve");
+                for (name, m, wl) in [
+                    ("dA/dU", low.added_mass_d_speed, low.added_mass_d_speed_waterline),
+                    ("dB/dU", low.damping_d_speed, low.damping_d_speed_waterline),
+                ] {
+                    let big = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+                    let hull_only = matches!(basis, BasisFlow::DoubleBodyHullTerms);
+                    let defect =
+                        |i: usize, j: usize| m[i][j] + m[j][i] - if hull_only { wl[i][j] } else { 0.0 };
+                    let worst = (0..36).fold(0.0f64, |a, q| a.max(defect(q / 6, q % 6).abs()));
+                    println!(
+                        "{mesh:?} {angle}° {basis:?} m-terms {label} (cut {cut} m): {name} largest {big:.4e}, \
+                         residual {:.4}, surge–yaw {:.4}, sway–yaw {:.4}",
+                        worst / big,
+                        defect(0, 5) / big,
+                        defect(1, 5) / big
+                    );
+                    if std::env::var("DD20T_PRINT").is_ok() {
+                        for row in m {
+                            println!("  {:?}", row.map(|v| (v / big * 1e4).round() / 1e4));
+                        }
+                    }
+                }
             }
         }
     }

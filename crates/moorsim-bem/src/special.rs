@@ -184,6 +184,73 @@ pub fn bessel_j0_j1(x: f64) -> (f64, f64) {
     (j0, j1)
 }
 
+/// From this argument on [`bessel_j_y_01`] uses Hankel's expansions.
+pub const HANKEL_MIN_X: f64 = 25.0;
+
+/// c_k = (μ − (2k − 1)²)/(8k) of Hankel's expansions for ν = 0, 1 (μ = 4ν²),
+/// k = 1 … 24: the term ratio a_k/a_{k−1} (A&S 9.2.9–9.2.10).
+const HANKEL_RATIO: [[f64; 24]; 2] = {
+    let mut c = [[0.0; 24]; 2];
+    let mut k = 1;
+    while k <= 24 {
+        let o = (2 * k - 1) as f64;
+        c[0][k - 1] = (0.0 - o * o) / (8.0 * k as f64);
+        c[1][k - 1] = (4.0 - o * o) / (8.0 * k as f64);
+        k += 1;
+    }
+    c
+};
+
+/// (J₀, J₁, Y₀, Y₁)(x) for x ≥ [`HANKEL_MIN_X`] by Hankel's asymptotic
+/// expansions (A&S 9.2.5–9.2.10) with one sine and cosine:
+/// J_ν = √(2/(πx))(P_ν cos χ_ν − Q_ν sin χ_ν), Y_ν = √(2/(πx))(P_ν sin χ_ν +
+/// Q_ν cos χ_ν), χ_ν = x − (ν/2 + ¼)π, P_ν = Σ(−1)ᵏa₂ₖ/x²ᵏ, Q_ν =
+/// Σ(−1)ᵏa₂ₖ₊₁/x²ᵏ⁺¹, a_k = Π_{j ≤ k}(4ν² − (2j − 1)²)/(k! 8ᵏ); summed until
+/// a term is below 1e-17 (24 terms at most: at x = 25 the 17th is ≈ 1e-16,
+/// and the smallest term, ≈ e^{−2x}, is far below), so ≈ 1e-16 absolute
+/// (tested against libm). libm's four functions each reduce the argument and
+/// take their own sine and cosine; the Green function's far field needs all
+/// four at once (the asymptotic F₀ takes Y₀, Y₁; its imaginary part J₀, J₁).
+/// Below [`HANKEL_MIN_X`]: J from [`bessel_j0_j1`], Y from libm.
+#[inline]
+pub fn bessel_j_y_01(x: f64) -> [f64; 4] {
+    if !(x >= HANKEL_MIN_X && x.is_finite()) {
+        let (j0, j1) = bessel_j0_j1(x);
+        return [j0, j1, libm::y0(x), libm::y1(x)];
+    }
+    let inv = 1.0 / x;
+    // P, Q for ν = 0, 1: term t_k = a_k / x^k, signs (+, +, −, −, +, +, …)
+    let (mut p, mut q) = ([1.0f64; 2], [0.0f64; 2]);
+    for (nu, ratio) in HANKEL_RATIO.iter().enumerate() {
+        let mut t = 1.0;
+        for (k, c) in ratio.iter().enumerate() {
+            t *= c * inv;
+            let signed = if (k + 1) % 4 < 2 { t } else { -t };
+            // k + 1 odd: Q, even: P
+            if k % 2 == 0 {
+                q[nu] += signed;
+            } else {
+                p[nu] += signed;
+            }
+            if t.abs() < 1e-17 {
+                break;
+            }
+        }
+    }
+    let (s, c) = x.sin_cos();
+    // χ₀ = x − π/4: cos χ₀ = (c + s)/√2, sin χ₀ = (s − c)/√2; χ₁ = χ₀ − π/2
+    let r = std::f64::consts::FRAC_1_SQRT_2;
+    let (c0, s0) = ((c + s) * r, (s - c) * r);
+    let (c1, s1) = (s0, -c0);
+    let a = (2.0 / std::f64::consts::PI * inv).sqrt();
+    [
+        a * (p[0] * c0 - q[0] * s0),
+        a * (p[1] * c1 - q[1] * s1),
+        a * (p[0] * s0 + q[0] * c0),
+        a * (p[1] * s1 + q[1] * c1),
+    ]
+}
+
 /// A Gauss–Legendre rule on [−1, 1]: nodes and weights.
 #[derive(Debug, Clone)]
 pub struct GaussLegendre {
@@ -255,6 +322,24 @@ pub fn gauss8() -> &'static GaussLegendre {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Hankel's expansions against libm's J₀, J₁, Y₀, Y₁ (each ≈ 1 ulp) from
+    /// x = 25, where the 17th term is ≈ 1e-16, to 10⁴ (the values are
+    /// ≤ √(2/(πx)) ≤ 0.16, so 1e-15 absolute is a few ulp), and the libm /
+    /// table branch below 25 unchanged.
+    #[test]
+    fn hankel_bessel_functions_match_libm() {
+        for i in 0..4000 {
+            let x = 25.0 * (400.0f64).powf(i as f64 / 3999.0);
+            let b = bessel_j_y_01(x);
+            let want = [libm::j0(x), libm::j1(x), libm::y0(x), libm::y1(x)];
+            for (n, (a, w)) in b.iter().zip(want).enumerate() {
+                assert!((a - w).abs() < 1e-15, "x = {x}, function {n}: {a} vs {w}");
+            }
+        }
+        let (j0, j1) = bessel_j0_j1(24.9);
+        assert_eq!(bessel_j_y_01(24.9), [j0, j1, libm::y0(24.9), libm::y1(24.9)]);
+    }
 
     #[test]
     fn exp_e1_branches_agree_where_they_overlap() {

@@ -56,7 +56,13 @@
 //! ```
 //!
 //! and the remainders R₀, R₁ (analytic in ρ, smooth in the polar angle) are
-//! interpolated from a polar table (docs/theory/bem.md §1).
+//! interpolated from a polar table (docs/theory/bem.md §1). For ρ ≥ 24 the
+//! asymptotic sum's recurrences multiply by reciprocals, and from X = 25 on
+//! J₀, J₁ (the imaginary part) and Y₀, Y₁ (the asymptotic F₀, F₁) come from
+//! Hankel's expansions with one sine and cosine
+//! ([`crate::special::bessel_j_y_01`], ≈ 1e-16 absolute) instead of libm's four
+//! functions (dd20c: the double-body free-surface sheet's far pairs, X up to
+//! ≈ 130 on the thesis tanker; docs/performance.md).
 //!
 //! Accuracy: < 1e-6 relative (worst 5e-7) against the θ-quadrature and a
 //! brute-force k-quadrature over the tested (X, Y) plane (see the tests).
@@ -64,7 +70,7 @@
 use num_complex::Complex64;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use crate::special::{bessel_j0_j1, exp_e1, gauss8, struve_h0, struve_h1};
+use crate::special::{HANKEL_MIN_X, bessel_j_y_01, bessel_j0_j1, exp_e1, gauss8, struve_h0, struve_h1};
 
 /// The wave part G_w of the Green function and its derivatives.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -92,11 +98,20 @@ pub fn wave_part(k_rad_m: f64, r_m: f64, v_m: f64) -> WavePart {
     let y = (-k * v_m).max(0.0);
     let rho = (x * x + y * y).sqrt().max(1e-300);
     let e = (-y).exp();
-    let (j0, j1) = bessel_j0_j1(x);
+    // far out (X ≥ 25, so ρ ≥ 24) J₀, J₁ and the asymptotic form's Y₀, Y₁ at once
+    let (j0, j1, y01) = if x >= HANKEL_MIN_X {
+        let [j0, j1, y0, y1] = bessel_j_y_01(x);
+        (j0, j1, Some((y0, y1)))
+    } else {
+        let (j0, j1) = bessel_j0_j1(x);
+        (j0, j1, None)
+    };
     let (f0, f1) = if rho < TABLE_MIN_RHO {
         polar_table().eval(x, y, rho, e, j0, j1)
+    } else if rho >= ASYMPTOTIC_RHO {
+        asymptotic_given(x, y, rho, e, y01)
     } else {
-        f0_f1(x, y)
+        table().eval(x, y)
     };
     let k2 = k * k;
     let g = Complex64::new(2.0 * k * f0, -2.0 * PI * k * e * j0);
@@ -473,31 +488,55 @@ fn theta_integrals(x: f64, y: f64) -> (f64, f64) {
 
 /// Asymptotic expansion for ρ ≥ [`ASYMPTOTIC_RHO`] (module docs).
 fn asymptotic(x: f64, y: f64, rho: f64) -> (f64, f64) {
-    let mu = y / rho;
-    let s = x / rho;
+    let y01 = (x >= HANKEL_MIN_X).then(|| {
+        let [_, _, y0, y1] = bessel_j_y_01(x);
+        (y0, y1)
+    });
+    asymptotic_given(x, y, rho, (-y).exp(), y01)
+}
+
+/// 1/n for n = 0 … 202 (0 at n = 0): the asymptotic sum's recurrences
+/// multiply by these instead of dividing.
+const RECIPROCALS: [f64; 203] = {
+    let mut r = [0.0; 203];
+    let mut n = 1;
+    while n < 203 {
+        r[n] = 1.0 / n as f64;
+        n += 1;
+    }
+    r
+};
+
+/// [`asymptotic`] with e = e^{−Y} and, if known, (Y₀, Y₁)(X) given (for
+/// X ≥ 10; libm's otherwise); the sums' recurrences by multiplications with
+/// 1/ρ and [`RECIPROCALS`] (the same terms to rounding).
+fn asymptotic_given(x: f64, y: f64, rho: f64, e: f64, y01: Option<(f64, f64)>) -> (f64, f64) {
+    let inv_rho = 1.0 / rho;
+    let mu = y * inv_rho;
+    let s = x * inv_rho;
     // Σ m! P_m(μ)/ρ^{m+1} and Σ m! P¹_{m+1}(μ)/ρ^{m+2}, optimally truncated.
     let mut p_prev = 1.0; // P_0
     let mut p = mu; // P_1
     let mut q_prev = 0.0; // P¹_0
     let mut q = s; // P¹_1
-    let mut t = 1.0 / rho; // m!/ρ^{m+1}, m = 0
+    let mut t = inv_rho; // m!/ρ^{m+1}, m = 0
     let mut sum0 = t * p_prev;
-    let mut sum1 = t / rho * q;
+    let mut sum1 = t * inv_rho * q;
     let mut m = 0usize;
     loop {
         // advance to m+1
         let mf = (m + 1) as f64;
-        let t_next = t * mf / rho;
+        let t_next = t * mf * inv_rho;
         if t_next > t || t_next < 1e-18 * sum0.abs().max(1e-300) {
             break;
         }
         // P_{m+1} is p; P¹_{m+2} from recurrence n P¹_{n+1} = (2n+1) μ P¹_n − (n+1) P¹_{n−1}, n = m+1
         let n = mf;
-        let q_next = ((2.0 * n + 1.0) * mu * q - (n + 1.0) * q_prev) / n;
+        let q_next = ((2.0 * n + 1.0) * mu * q - (n + 1.0) * q_prev) * RECIPROCALS[m + 1];
         sum0 += t_next * p;
-        sum1 += t_next / rho * q_next;
+        sum1 += t_next * inv_rho * q_next;
         // P_{m+2}
-        let p_next = ((2.0 * n + 1.0) * mu * p - n * p_prev) / (n + 1.0);
+        let p_next = ((2.0 * n + 1.0) * mu * p - n * p_prev) * RECIPROCALS[m + 2];
         p_prev = p;
         p = p_next;
         q_prev = q;
@@ -508,9 +547,9 @@ fn asymptotic(x: f64, y: f64, rho: f64) -> (f64, f64) {
             break;
         }
     }
-    let e = (-y).exp();
     let (f0, df0_dx) = if x >= 10.0 {
-        (-PI * e * libm::y0(x) - sum0, PI * e * libm::y1(x) + sum1)
+        let (y0, y1) = y01.unwrap_or_else(|| (libm::y0(x), libm::y1(x)));
+        (-PI * e * y0 - sum0, PI * e * y1 + sum1)
     } else {
         (
             -PI * e * struve_h0(x) - sum0,

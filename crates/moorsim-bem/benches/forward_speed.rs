@@ -6,13 +6,14 @@
 //! (examples/data/wichers-tanker-offsets.csv, 36 × 8 panels per half, y = 0
 //! symmetry plane) at 0.69 rad/s, head seas, U = 0.5 m/s, with either basis
 //! flow of the O(τ) problem (the double-body flow, the default, and the
-//! thesis' uniform stream).
+//! thesis' uniform stream), the double-body one also with the steady flow
+//! given (solved once per body, as a database does).
 //!
 //! `cargo bench -p moorsim-bem --bench forward_speed`
 
 use moorsim_bem::BemBody;
 use moorsim_bem::analysis::{AnalysisSpec, solve_frequency};
-use moorsim_bem::forward_speed::{BasisFlow, solve_low_speed};
+use moorsim_bem::forward_speed::{BasisFlow, basis_flow, solve_low_speed, solve_low_speed_given_flow};
 use moorsim_bem::solver::{Formulation, SolverSettings};
 use moorsim_core::{Water, WaterDepth};
 use moorsim_mesh::generators::hemisphere;
@@ -125,6 +126,17 @@ fn tanker_zero_speed_frequency(bencher: divan::Bencher) {
 fn tanker_low_speed_double_body(bencher: divan::Bencher) {
     let (b, s) = tanker();
     bencher.bench(|| solve_low_speed(&b, &s, 0.69, 180.0, 0.5).expect("solve"));
+}
+
+/// The same O(τ) solve with the double-body flow given
+/// ([`solve_low_speed_given_flow`]): a database solves the steady flow once
+/// per body ([`basis_flow`]), not per frequency, so this is the cost per
+/// database frequency that issue 17's ≤ 1.3× compares.
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn tanker_low_speed_double_body_given_flow(bencher: divan::Bencher) {
+    let (b, s) = tanker();
+    let flow = basis_flow(&b, s.settings.low_speed_basis_flow, s.settings.near_field_ratio).expect("flow");
+    bencher.bench(|| solve_low_speed_given_flow(&b, &s, 0.69, 180.0, 0.5, flow.as_ref()).expect("solve"));
 }
 
 /// The tanker's O(τ) solve at U = 0.5 m/s about the thesis' uniform stream.

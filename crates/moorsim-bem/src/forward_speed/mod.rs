@@ -37,5 +37,7 @@ pub use low_speed_drift::{
     wave_drift_damping_table,
 };
 pub use mean_second_order::{SteadySecondOrderB1, steady_second_order_b1};
-pub use solve::{LowSpeedFrequency, encounter_frequency, solve_low_speed};
+pub use solve::{
+    LowSpeedFrequency, basis_flow, encounter_frequency, solve_low_speed, solve_low_speed_given_flow,
+};
 pub use sway_velocity::{sway_wave_drift_damping, sway_wave_drift_damping_table};

@@ -574,17 +574,15 @@ fn m_hat(n: [f64; 3]) -> [f64; 6] {
     [0.0, 0.0, 0.0, 0.0, n[2], -n[1]]
 }
 
-/// The double-body flow of `body` when the basis flow asks for it: it does
-/// not depend on the frequency, heading or speed (per unit speed), so a
-/// table computes it once and passes it to [`solve_low_speed_with_flow`].
+/// The double-body flow of `body` when the basis flow `basis` asks for it
+/// (None for [`BasisFlow::Uniform`]; `near_field_ratio` as
+/// [`crate::solver::SolverSettings::near_field_ratio`]): it does not depend on
+/// the frequency, heading or speed (per unit speed), so a table computes it
+/// once and passes it to every frequency ([`solve_low_speed_given_flow`]).
 /// A lid is not a boundary of the steady flow (it lies inside the hull, and
 /// the steady Neumann problem has no irregular frequencies): the flow is
 /// solved on the hull alone and its lid entries are zero ([`with_lid_zeros`]).
-pub(crate) fn basis_flow(
-    body: &BemBody,
-    basis: BasisFlow,
-    near_field_ratio: f64,
-) -> Result<Option<DoubleBodyFlow>> {
+pub fn basis_flow(body: &BemBody, basis: BasisFlow, near_field_ratio: f64) -> Result<Option<DoubleBodyFlow>> {
     match basis {
         BasisFlow::Uniform => Ok(None),
         BasisFlow::DoubleBodyHullTerms | BasisFlow::DoubleBody(_) if body.n_lid > 0 => {
@@ -735,6 +733,22 @@ pub fn solve_low_speed(
     speed_m_s: f64,
 ) -> Result<LowSpeedFrequency> {
     solve_low_speed_with_field(body, spec, omega_rad_s, heading_deg, speed_m_s).map(|(low, _)| low)
+}
+
+/// [`solve_low_speed`] with the basis flow given: `flow` is [`basis_flow`] of
+/// `body` with `spec.settings`' basis flow and near-field ratio (None for the
+/// uniform stream), computed once per body, as a database of frequencies,
+/// headings and ±U does ([`super::wave_drift_damping_table`]); an error if it
+/// does not match the settings' basis flow.
+pub fn solve_low_speed_given_flow(
+    body: &BemBody,
+    spec: &AnalysisSpec,
+    omega_rad_s: f64,
+    heading_deg: f64,
+    speed_m_s: f64,
+    flow: Option<&DoubleBodyFlow>,
+) -> Result<LowSpeedFrequency> {
+    solve_low_speed_with_flow(body, spec, omega_rad_s, heading_deg, speed_m_s, flow).map(|(low, _)| low)
 }
 
 /// What the mean drift at speed needs besides [`LowSpeedFrequency`]: the
@@ -1075,6 +1089,30 @@ mod tests {
                     .collect()
             })
             .collect()
+    }
+
+    /// The public entry with the double-body flow given (once per body, as a
+    /// database solves it) gives [`solve_low_speed`]'s numbers bit for bit —
+    /// the same code after the flow — and a flow that does not match the
+    /// settings' basis flow is an error (quarter hemisphere 8 × 4, ω = 3 rad/s,
+    /// U = 0.2 m/s, the default double-body basis flow with its sheet).
+    #[test]
+    fn the_flow_given_gives_the_same_solve() {
+        use super::super::test_bodies::{floating_hemisphere_spec, quarter_hemisphere};
+        let body = quarter_hemisphere(8, 4, false);
+        let settings = crate::solver::SolverSettings {
+            formulation: Formulation::Source,
+            ..Default::default()
+        };
+        let spec = floating_hemisphere_spec(settings, false, false);
+        let flow = basis_flow(&body, settings.low_speed_basis_flow, settings.near_field_ratio).expect("flow");
+        assert!(flow.is_some(), "the default basis flow is the double body");
+        let a = solve_low_speed(&body, &spec, 3.0, 180.0, 0.2).expect("solve");
+        let b = solve_low_speed_given_flow(&body, &spec, 3.0, 180.0, 0.2, flow.as_ref()).expect("solve");
+        assert_eq!(a.added_mass_d_speed, b.added_mass_d_speed);
+        assert_eq!(a.damping_d_speed, b.damping_d_speed);
+        assert_eq!(a.excitation, b.excitation);
+        assert!(solve_low_speed_given_flow(&body, &spec, 3.0, 180.0, 0.2, None).is_err());
     }
 
     #[test]

@@ -424,12 +424,26 @@ fn double_body_flow_cost_study() {
 /// (every ring's arc at most max(ring width, waterline segment)), and with
 /// `DD19S_RF=4` (say) R_F = 4 r_wl; for A/B runs of the studies (dd18s, dd19s).
 fn dd18s_mesh() -> moorsim_bem::forward_speed::FreeSurfaceMesh {
-    let default = moorsim_bem::forward_speed::FreeSurfaceMesh::default();
+    let default = near_rings(moorsim_bem::forward_speed::FreeSurfaceMesh::default());
     let rf = dd17j_env("DD19S_RF", &default.outer_radius_over_waterline.to_string())[0];
     moorsim_bem::forward_speed::FreeSurfaceMesh {
         angular_step_by_waterline: std::env::var("DD18S_ANGULAR").as_deref() != Ok("off"),
         outer_radius_over_waterline: rf,
         ..default
+    }
+}
+
+/// `mesh` with the near rings of the environment (dd20c's study of the
+/// near rings' sizes): `DD20C_FIRST` the first ring's width over the mean
+/// waterline segment, `DD20C_GROWTH` the ratio of successive widths
+/// (defaults: `mesh`'s own).
+fn near_rings(
+    mesh: moorsim_bem::forward_speed::FreeSurfaceMesh,
+) -> moorsim_bem::forward_speed::FreeSurfaceMesh {
+    moorsim_bem::forward_speed::FreeSurfaceMesh {
+        first_ring_over_segment: dd17j_env("DD20C_FIRST", &mesh.first_ring_over_segment.to_string())[0],
+        growth: dd17j_env("DD20C_GROWTH", &mesh.growth.to_string())[0],
+        ..mesh
     }
 }
 
@@ -502,7 +516,7 @@ fn thesis_tanker_double_body_hull_terms_study() {
 
 /// The double-body basis flow with its free-surface forcing (dd17j):
 /// `DD17J_MESH=nt,nz,nr`, `DD17J_RF=8`, `DD17J_PPW=8`, `DD17J_KR=0.6,1.0,1.5`,
-/// `DD17J_R=2.5` (control surface radius).
+/// `DD17J_R=2.5` (control surface radius); the near rings by [`near_rings`].
 pub(crate) fn dd17j_env(name: &str, default: &str) -> Vec<f64> {
     std::env::var(name)
         .unwrap_or_else(|_| default.to_string())
@@ -531,11 +545,11 @@ fn double_body_free_surface_b1_study() {
         let mut bases = vec![("uniform".to_string(), BasisFlow::Uniform)];
         for rf in dd17j_env("DD17J_RF", "8") {
             for ppw in dd17j_env("DD17J_PPW", "8") {
-                let mesh = FreeSurfaceMesh {
+                let mesh = near_rings(FreeSurfaceMesh {
                     outer_radius_over_waterline: rf,
                     panels_per_wavelength: ppw,
                     ..FreeSurfaceMesh::default()
-                };
+                });
                 bases.push((
                     format!("double-body R_F {rf} ppw {ppw}"),
                     BasisFlow::DoubleBody(mesh),

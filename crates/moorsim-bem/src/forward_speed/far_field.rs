@@ -78,7 +78,7 @@ use moorsim_core::{Error, Result};
 
 use super::double_body::DoubleBodyFlow;
 use super::low_speed_drift::WaveDriftDamping;
-use super::solve::{basis_flow, solve_low_speed_with_flow};
+use super::solve::{LowSpeedField, LowSpeedFrequency, basis_flow, solve_low_speed_with_flow};
 use crate::analysis::AnalysisSpec;
 use crate::body::BemBody;
 use crate::control_surface::{ControlSurface, SurfacePoint, mean_drift};
@@ -162,13 +162,39 @@ pub(crate) fn far_drift_with_flow(
     flow: Option<&DoubleBodyFlow>,
 ) -> Result<LowSpeedFarDrift> {
     let (low, field) = solve_low_speed_with_flow(body, spec, omega_rad_s, heading_deg, speed_m_s, flow)?;
+    let w = (omega_rad_s, heading_deg, speed_m_s);
+    let force = far_field_of_solution(body, spec, w, (&low, &field), cs, flow, (true, true));
+    Ok(LowSpeedFarDrift {
+        omega_rad_s,
+        encounter_omega_rad_s: low.encounter_omega_rad_s,
+        speed_m_s,
+        heading_deg,
+        force,
+    })
+}
+
+/// The far-field [F_x, F_y] of one O(τ) solution `(low, field)` at (ω₀ rad/s,
+/// heading deg, U m/s); `(sigma1, green)`: τσ₁'s part and the G₁ and sheet
+/// part of τφ₁ in the fields at S (both true: the model; studies switch
+/// them off).
+pub(crate) fn far_field_of_solution(
+    body: &BemBody,
+    spec: &AnalysisSpec,
+    (omega_rad_s, heading_deg, speed_m_s): (f64, f64, f64),
+    (low, field): (&LowSpeedFrequency, &LowSpeedField),
+    cs: &ControlSurface,
+    flow: Option<&DoubleBodyFlow>,
+    (sigma1, green): (bool, bool),
+) -> [f64; 2] {
     let (g, rho) = (spec.water.g_m_s2, spec.water.rho_kg_m3);
-    let (we, tau) = (low.encounter_omega_rad_s, low.tau);
+    let we = low.encounter_omega_rad_s;
+    let tau = if green { low.tau } else { 0.0 };
     let k = omega_rad_s * omega_rad_s / g;
     let beta = heading_deg.to_radians();
     let (surface, waterline) = cs.points();
     let points: Vec<[f64; 3]> = surface.iter().chain(&waterline).map(|p| p.x_m).collect();
-    let f0 = field_at_points(body, field.fs, &field.settings, &points, &field.sigma);
+    let sigma = if sigma1 { &field.sigma } else { &field.sigma0 };
+    let f0 = field_at_points(body, field.fs, &field.settings, &points, sigma);
     let f1 = field.g1_part_at(body, &points, tau);
     let xi = low.rao;
     // the total disturbance of a per-problem quantity: diffraction + Σ iω_e ξ_j radiation
@@ -193,21 +219,14 @@ pub(crate) fn far_drift_with_flow(
             .map(|p| fl.field_at(body, p.x_m, spec.settings.near_field_ratio).0)
             .collect()
     });
-    let force = momentum_flux(
+    momentum_flux(
         &surface,
         on_surface,
         &waterline,
         on_waterline,
         steady.as_deref(),
         [rho, g, we, speed_m_s],
-    );
-    Ok(LowSpeedFarDrift {
-        omega_rad_s,
-        encounter_omega_rad_s: we,
-        speed_m_s,
-        heading_deg,
-        force,
-    })
+    )
 }
 
 /// [F_x, F_y] of the module docs from the total potential and velocity at the

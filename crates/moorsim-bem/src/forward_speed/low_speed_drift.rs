@@ -55,7 +55,9 @@ use moorsim_core::{Error, Result};
 use moorsim_hydro::hydro_db::WaveDriftDampingTable;
 
 use super::double_body::DoubleBodyFlow;
-use super::solve::{LowSpeedField, basis_flow, g1_at_image_points, solve_low_speed_with_flow};
+use super::solve::{
+    LowSpeedField, LowSpeedFrequency, basis_flow, g1_at_image_points, solve_low_speed_with_flow,
+};
 use crate::analysis::AnalysisSpec;
 use crate::body::BemBody;
 use crate::drift::{BodyVelocity, FirstOrderBody, near_field, waterline_gauss_points, waterline_term};
@@ -145,6 +147,16 @@ pub(crate) struct ConvectiveKnobs {
     /// III's convective derivative along x̂ at unit speed (−U∂ₓ∇φ, the
     /// uniform stream's) in place of W·∇∇φ.
     pub uniform_direction: bool,
+    /// ζ_r's −Uφₓ (the uniform stream's part of W·∇φ on the waterline).
+    pub zeta_uniform: bool,
+    /// τσ₁'s part of τφ₁ in II and I (without it and [`Self::o_tau_green`]
+    /// the zero-order disturbance at ω_e).
+    pub o_tau_sigma1: bool,
+    /// The G₁ part and the sheet's φ_F of τφ₁ in II and I.
+    pub o_tau_green: bool,
+    /// These motions in the near field in place of the O(τ) solve's at ω_e
+    /// (the solve itself unchanged).
+    pub motions: Option<[C; 6]>,
 }
 
 impl Default for ConvectiveKnobs {
@@ -158,6 +170,10 @@ impl Default for ConvectiveKnobs {
             disturbance: true,
             hessian: true,
             uniform_direction: false,
+            zeta_uniform: true,
+            o_tau_sigma1: true,
+            o_tau_green: true,
+            motions: None,
         }
     }
 }
@@ -185,11 +201,45 @@ fn mean_drift_with_flow(
     knobs: ConvectiveKnobs,
 ) -> Result<LowSpeedDrift> {
     let (low, field) = solve_low_speed_with_flow(body, spec, omega_rad_s, heading_deg, speed_m_s, flow)?;
+    let f = near_field_of_solution(
+        body,
+        spec,
+        (omega_rad_s, heading_deg, speed_m_s),
+        (&low, &field),
+        flow,
+        knobs,
+    )?;
+    Ok(LowSpeedDrift {
+        omega_rad_s,
+        encounter_omega_rad_s: low.encounter_omega_rad_s,
+        speed_m_s,
+        heading_deg,
+        near_field: f,
+        rao: low.rao,
+    })
+}
+
+/// The near-field mean drift of one O(τ) solution `(low, field)` at
+/// (ω₀ rad/s, heading deg, U m/s) with the pieces `knobs` (module docs).
+pub(crate) fn near_field_of_solution(
+    body: &BemBody,
+    spec: &AnalysisSpec,
+    (omega_rad_s, heading_deg, speed_m_s): (f64, f64, f64),
+    (low, field): (&LowSpeedFrequency, &LowSpeedField),
+    flow: Option<&DoubleBodyFlow>,
+    knobs: ConvectiveKnobs,
+) -> Result<[f64; 6]> {
     let (g, rho) = (spec.water.g_m_s2, spec.water.rho_kg_m3);
-    let (we, u, tau) = (low.encounter_omega_rad_s, speed_m_s, low.tau);
+    let (we, u) = (low.encounter_omega_rad_s, speed_m_s);
+    let tau = if knobs.o_tau_green { low.tau } else { 0.0 };
+    let sigma = if knobs.o_tau_sigma1 {
+        &field.sigma
+    } else {
+        &field.sigma0
+    };
     let k = omega_rad_s * omega_rad_s / g;
     let beta = heading_deg.to_radians();
-    let xi = low.rao;
+    let xi = knobs.motions.unwrap_or(low.rao);
     // the total disturbance of a per-problem quantity: diffraction + Σ iω_e ξ_j radiation
     let dist =
         |v: &dyn Fn(usize) -> C| -> C { v(6) + (0..6).map(|j| C::new(0.0, we) * xi[j] * v(j)).sum::<C>() };
@@ -216,12 +266,12 @@ fn mean_drift_with_flow(
     };
     let mut f = if field.settings.near_field_gauss_points {
         let sol = FieldSolution {
-            sigma: field.sigma.clone(),
+            sigma: sigma.clone(),
             dipole: None,
             potential: low.potential.clone(),
             velocity: Some(low.velocity.clone()),
         };
-        let gv = gauss_velocities(body, &field, &sol, tau)?;
+        let gv = gauss_velocities(body, field, &sol, tau)?;
         let total: Vec<[[C; 3]; 4]> = (0..body.elements.len())
             .map(|j| std::array::from_fn(|q| total_at(gv.points[j][q].0, &|p, c| gv.velocity[p][j][q][c])))
             .collect();
@@ -247,7 +297,7 @@ fn mean_drift_with_flow(
     // I, with D/Dt on the waterline (the zero-speed near field's 2-point rule)
     let segments = waterline_gauss_points(body);
     let points: Vec<[f64; 3]> = segments.iter().map(|s| s.1).collect();
-    let phi = potential_at_points(body, field.fs, &field.settings, &points, &field.sigma);
+    let phi = potential_at_points(body, field.fs, &field.settings, &points, sigma);
     let phi1 = field.g1_part_at(body, &points, tau);
     let zr: Vec<C> = segments
         .iter()
@@ -257,7 +307,12 @@ fn mean_drift_with_flow(
             let phi_d = dist(&|p| phi[p][q] + phi1[p][q].0 * tau);
             let phi_dx = dist(&|p| field.velocity0[p][e][0]);
             let x3 = xi[2] + xi[3] * x[1] - xi[4] * x[0];
-            let zeta = C::new(0.0, omega_rad_s) * phi_i + C::new(0.0, we) * phi_d - phi_dx * u;
+            let uniform = if knobs.zeta_uniform {
+                phi_dx * u
+            } else {
+                C::new(0.0, 0.0)
+            };
+            let zeta = C::new(0.0, omega_rad_s) * phi_i + C::new(0.0, we) * phi_d - uniform;
             let zeta = match flow {
                 Some(fl) if knobs.zeta_steady => {
                     let wave = (omega_rad_s, k, g, beta);
@@ -271,21 +326,14 @@ fn mean_drift_with_flow(
     let wl = waterline_term(body, &segments, &zr, rho, g);
     // the convective part of III, −(ρU/2) Re∫∫ X·(∂ₓ∇φ)* N dS
     let conv = if u != 0.0 {
-        convective_motion_term(body, &field, flow, (omega_rad_s, k, g, beta), &xi, we, knobs)
+        convective_motion_term(body, field, flow, (omega_rad_s, k, g, beta), &xi, we, knobs)
     } else {
         [0.0; 6]
     };
     for ((fc, w), cv) in f.iter_mut().zip(wl).zip(conv) {
         *fc += w - 0.5 * rho * u * cv;
     }
-    Ok(LowSpeedDrift {
-        omega_rad_s,
-        encounter_omega_rad_s: we,
-        speed_m_s,
-        heading_deg,
-        near_field: f,
-        rao: xi,
-    })
+    Ok(f)
 }
 
 /// The disturbance velocities at the panels' Gauss points as the zero-speed
@@ -303,7 +351,7 @@ fn gauss_velocities(
         return velocity_at_gauss_points(body, &field.settings, sol, Some((field.k_e, None)));
     }
     let mut gv =
-        crate::analysis::gauss_velocities_from_all_panels(body, field.fs, &field.settings, &field.sigma);
+        crate::analysis::gauss_velocities_from_all_panels(body, field.fs, &field.settings, &sol.sigma);
     if tau != 0.0 {
         // the stored panels' Gauss points; their images by the symmetry
         let ne = body.n_elements();
@@ -636,6 +684,295 @@ mod tests {
                 (fd - exact).norm() < 1e-6 * exact.norm(),
                 "component {c}: {fd} vs {exact}"
             );
+        }
+    }
+
+    /// Study (dd20lid): the thesis tanker's near field with and without the
+    /// lid, piece by piece. At each ω (`DD20L_W`, rad/s, default 0.69, 0.88,
+    /// 0.974) and lid choice (`DD20L_LID`, default "0,1"): the zero-speed
+    /// near field of the O(τ) path and the far field (Kochin of
+    /// [`crate::analysis::solve_frequency`]), the far-field B₁ (S at R = 200 m,
+    /// D = 150 m, 96 × 24) and the near-field B₁ with each O(U) piece off in
+    /// turn (ζ_r's −Uφₓ and U∇φ̄·∇φ; III's incident, disturbance and (∇W)∇φ
+    /// parts; τφ₁ in I and II; the zero-speed motions in place of those at
+    /// ω_e), U = ±`DD20L_U` (0.025 m/s), 36 × 8 per half (`DD20L_MESH`),
+    /// the double-body flow with the library's free-surface mesh. Run with
+    /// `--ignored --nocapture`.
+    #[test]
+    #[ignore = "study: the tanker's near-field pieces with and without the lid, minutes"]
+    fn thesis_tanker_near_field_pieces_study() {
+        use super::super::double_body::BasisFlow;
+        use super::super::far_field::far_drift_with_flow;
+        use super::super::free_surface_forcing::FreeSurfaceMesh;
+        use crate::control_surface::ControlSurface;
+        let env = |name: &str, default: &str| -> Vec<f64> {
+            std::env::var(name)
+                .unwrap_or_else(|_| default.to_string())
+                .split(',')
+                .map(|v| v.trim().parse().expect("number"))
+                .collect()
+        };
+        let mesh = env("DD20L_MESH", "36,8");
+        let u = env("DD20L_U", "0.025")[0];
+        let cs = ControlSurface {
+            radius_m: 200.0,
+            depth_m: 150.0,
+            n_theta: 96,
+            n_depth: 24,
+        };
+        let tf = 9806.65;
+        for lid in env("DD20L_LID", "0,1").into_iter().map(|v| v > 0.0) {
+            let settings = crate::SolverSettings {
+                low_speed_basis_flow: BasisFlow::DoubleBody(FreeSurfaceMesh::default()),
+                ..crate::SolverSettings::default()
+            };
+            let size = env("DD20L_LID_SIZE", &format!("{}", 310.0 / mesh[0]))[0];
+            let gap = env("DD20L_LID_GAP", "0.5")[0] * size;
+            let lid_geometry = lid.then_some([size, gap]);
+            let (body, spec) = super::super::test_bodies::thesis_tanker(
+                mesh[0] as usize,
+                mesh[1] as usize,
+                lid_geometry,
+                settings,
+            );
+            let flow = basis_flow(
+                &body,
+                spec.settings.low_speed_basis_flow,
+                spec.settings.near_field_ratio,
+            )
+            .expect("flow");
+            let flow = flow.as_ref();
+            for w in env("DD20L_W", "0.69,0.88,0.974") {
+                let at = |speed: f64| {
+                    solve_low_speed_with_flow(&body, &spec, w, 180.0, speed, flow).expect("solve")
+                };
+                let zero = at(0.0);
+                let d = ConvectiveKnobs::default();
+                let near0 =
+                    near_field_of_solution(&body, &spec, (w, 180.0, 0.0), (&zero.0, &zero.1), flow, d)
+                        .expect("near")[0];
+                let r = crate::analysis::solve_frequency(&body, &spec, w).expect("zero speed");
+                let far0 = r.drift_far_field.expect("far")[0][0];
+                let far = |speed: f64| {
+                    far_drift_with_flow(&body, &spec, (w, 180.0, speed), &cs, flow)
+                        .expect("far")
+                        .force[0]
+                };
+                let far_b1 = -(far(u) - far(-u)) / (2.0 * u);
+                let (plus, minus) = (at(u), at(-u));
+                let n_cases = env("DD20L_CASES", "99")[0] as usize;
+                let splits = [
+                    ("no tau phi1", (false, false)),
+                    ("no tau sigma1", (false, true)),
+                    ("no G1+sheet", (true, false)),
+                ];
+                for (name, parts) in splits.into_iter().take(if n_cases > 1 { 3 } else { 0 }) {
+                    let f = |s: f64, sol: &(LowSpeedFrequency, LowSpeedField)| {
+                        super::super::far_field::far_field_of_solution(
+                            &body,
+                            &spec,
+                            (w, 180.0, s),
+                            (&sol.0, &sol.1),
+                            &cs,
+                            flow,
+                            parts,
+                        )[0]
+                    };
+                    println!(
+                        "tanker lid {lid} ω {w}: far B1 {name} {:.4} tf·s/m³",
+                        -(f(u, &plus) - f(-u, &minus)) / (2.0 * u) / tf
+                    );
+                }
+                println!(
+                    "tanker {mesh:?} lid {lid} ω {w}: zero speed near {near0:.4e} (solve_frequency {:.4e}) far {far0:.4e} near/far {:.4}; far B1 {:.4} tf·s/m³",
+                    r.drift_near_field.expect("near")[0][0],
+                    near0 / far0,
+                    far_b1 / tf
+                );
+                let cases = [
+                    ("default", d),
+                    (
+                        "no zeta_r -U phi_x",
+                        ConvectiveKnobs {
+                            zeta_uniform: false,
+                            ..d
+                        },
+                    ),
+                    (
+                        "no zeta_r steady",
+                        ConvectiveKnobs {
+                            zeta_steady: false,
+                            ..d
+                        },
+                    ),
+                    ("no III incident conv", ConvectiveKnobs { incident: false, ..d }),
+                    (
+                        "no III disturbance conv",
+                        ConvectiveKnobs {
+                            disturbance: false,
+                            ..d
+                        },
+                    ),
+                    (
+                        "no III (grad W) grad phi",
+                        ConvectiveKnobs { hessian: false, ..d },
+                    ),
+                    (
+                        "no tau phi1 in I, II",
+                        ConvectiveKnobs {
+                            o_tau_sigma1: false,
+                            o_tau_green: false,
+                            ..d
+                        },
+                    ),
+                    (
+                        "no tau sigma1 in I, II",
+                        ConvectiveKnobs {
+                            o_tau_sigma1: false,
+                            ..d
+                        },
+                    ),
+                    (
+                        "no tau G1+sheet in I, II",
+                        ConvectiveKnobs {
+                            o_tau_green: false,
+                            ..d
+                        },
+                    ),
+                    (
+                        "zero-speed motions",
+                        ConvectiveKnobs {
+                            motions: Some(zero.0.rao),
+                            ..d
+                        },
+                    ),
+                    (
+                        "eps 0.25",
+                        ConvectiveKnobs {
+                            eps_over_radius: 0.25,
+                            ..d
+                        },
+                    ),
+                    (
+                        "eps 1.0",
+                        ConvectiveKnobs {
+                            eps_over_radius: 1.0,
+                            ..d
+                        },
+                    ),
+                    (
+                        "d 0.125",
+                        ConvectiveKnobs {
+                            step_over_radius: 0.125,
+                            ..d
+                        },
+                    ),
+                    (
+                        "d 0.5",
+                        ConvectiveKnobs {
+                            step_over_radius: 0.5,
+                            ..d
+                        },
+                    ),
+                ];
+                for (name, knobs) in cases.into_iter().take(n_cases) {
+                    let near = |s: f64, sol: &(LowSpeedFrequency, LowSpeedField)| {
+                        near_field_of_solution(&body, &spec, (w, 180.0, s), (&sol.0, &sol.1), flow, knobs)
+                            .expect("near")[0]
+                    };
+                    let b1 = -(near(u, &plus) - near(-u, &minus)) / (2.0 * u);
+                    println!(
+                        "tanker lid {lid} ω {w} U ±{u}, {name}: near B1 {:.4} far {:.4} tf·s/m³ near/far {:.4}",
+                        b1 / tf,
+                        far_b1 / tf,
+                        b1 / far_b1
+                    );
+                }
+            }
+        }
+    }
+
+    /// Study (dd20lid): does the O(τ) diffraction potential meet the hull
+    /// condition ∂φ₁/∂n = 0 at the near field's Gauss points, with and
+    /// without the lid? RMS of n·∇φ₁ over RMS |∇φ₁| (area-weighted), on the
+    /// top rows (centroid within 2 panel radii of z = 0) and the whole hull,
+    /// split into the σ₁ part and the G₁ + sheet part; the zero-order total
+    /// (incident + φ₀) for comparison. The thesis tanker 36 × 8, U = +0.025
+    /// m/s, `DD20L_W`. Run with `--ignored --nocapture`.
+    #[test]
+    #[ignore = "study: the O(τ) hull condition at the Gauss points, a minute"]
+    fn thesis_tanker_o_tau_hull_condition_study() {
+        use super::super::double_body::BasisFlow;
+        use super::super::free_surface_forcing::FreeSurfaceMesh;
+        let ws: Vec<f64> = std::env::var("DD20L_W")
+            .unwrap_or_else(|_| "0.69,0.785,0.88".into())
+            .split(',')
+            .map(|v| v.trim().parse().expect("number"))
+            .collect();
+        for lid in [false, true] {
+            let settings = crate::SolverSettings {
+                low_speed_basis_flow: BasisFlow::DoubleBody(FreeSurfaceMesh::default()),
+                ..crate::SolverSettings::default()
+            };
+            let lid_geometry = lid.then_some([310.0 / 36.0, 155.0 / 36.0]);
+            let (body, spec) = super::super::test_bodies::thesis_tanker(36, 8, lid_geometry, settings);
+            let flow = basis_flow(
+                &body,
+                spec.settings.low_speed_basis_flow,
+                spec.settings.near_field_ratio,
+            )
+            .expect("flow");
+            for &w in &ws {
+                let (low, field) =
+                    solve_low_speed_with_flow(&body, &spec, w, 180.0, 0.025, flow.as_ref()).expect("solve");
+                let tau = low.tau;
+                let sol = |sigma: &Vec<Vec<C>>| FieldSolution {
+                    sigma: sigma.clone(),
+                    dipole: None,
+                    potential: low.potential.clone(),
+                    velocity: Some(low.velocity.clone()),
+                };
+                let g0 = gauss_velocities(&body, &field, &sol(&field.sigma0), 0.0).expect("g0");
+                let gs = gauss_velocities(&body, &field, &sol(&field.sigma), 0.0).expect("gs");
+                let gt = gauss_velocities(&body, &field, &sol(&field.sigma), tau).expect("gt");
+                let k = w * w / 9.81;
+                for (name, top) in [("top rows", true), ("whole hull", false)] {
+                    let mut acc = [0.0f64; 8];
+                    for j in body.body_indices() {
+                        let p = &body.elements[j].flat;
+                        if top && -p.centroid[2] > 2.0 * p.radius {
+                            continue;
+                        }
+                        let n = p.normal;
+                        for q in 0..4 {
+                            let (x, wq) = gt.points[j][q];
+                            let vi = incident_deep(w, k, 9.81, std::f64::consts::PI, x).1;
+                            let part = |a: &GaussVelocities, b: &GaussVelocities, s: f64| -> [C; 3] {
+                                std::array::from_fn(|c| (a.velocity[6][j][q][c] - b.velocity[6][j][q][c]) / s)
+                            };
+                            let v1 = part(&gt, &g0, tau);
+                            let vs = part(&gs, &g0, tau);
+                            let vg = part(&gt, &gs, tau);
+                            let v0: [C; 3] = std::array::from_fn(|c| g0.velocity[6][j][q][c] + vi[c]);
+                            let nd = |v: &[C; 3]| (0..3).map(|c| v[c] * n[c]).sum::<C>().norm_sqr();
+                            let mg = |v: &[C; 3]| v.iter().map(|z| z.norm_sqr()).sum::<f64>();
+                            for (a, v) in [v1, vs, vg, v0].iter().enumerate() {
+                                acc[2 * a] += wq * nd(v);
+                                acc[2 * a + 1] += wq * mg(v);
+                            }
+                        }
+                    }
+                    let r = |a: usize| (acc[2 * a] / acc[2 * a + 1]).sqrt();
+                    let m1 = acc[1];
+                    println!(
+                        "tanker lid {lid} ω {w} {name}: |n·∇φ₁|/|∇φ₁| {:.4} (σ₁ part |n·∇|/|∇φ₁| {:.4}, G₁+sheet part {:.4}); zero order |n·∇φ|/|∇φ| {:.4}",
+                        r(0),
+                        (acc[2] / m1).sqrt(),
+                        (acc[4] / m1).sqrt(),
+                        r(3)
+                    );
+                }
+            }
         }
     }
 }

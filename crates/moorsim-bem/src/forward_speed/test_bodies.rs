@@ -60,3 +60,49 @@ pub(crate) fn floating_hemisphere_spec(settings: SolverSettings, far: bool, near
         settings,
     }
 }
+
+/// The thesis tanker of tests/forward_speed.rs (`tanker_case`): the loaded
+/// body plan (examples/data/wichers-tanker-offsets.csv, 310 m, T = 18.9 m),
+/// `along` × `girth` panels per half, free with the Table 4.1 surge spring
+/// (13.6 tf/m) and soft sway/yaw springs, deep water, head seas, both drift
+/// methods, the settings given; with a lid `[panel size m, gap m]` at the
+/// default depth when given (and `settings.low_speed_lid` set; the default
+/// lid is [310 m / `along`, half of that]).
+pub(crate) fn thesis_tanker(
+    along: usize,
+    girth: usize,
+    lid: Option<[f64; 2]>,
+    mut settings: SolverSettings,
+) -> (BemBody, AnalysisSpec) {
+    let csv = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/data/wichers-tanker-offsets.csv"
+    ))
+    .expect("body plan");
+    let table = moorsim_mesh::OffsetTable::from_csv(&csv, "tanker").expect("offsets");
+    let half = moorsim_mesh::generators::offsets_hull(&table, along, girth, true).expect("mesh");
+    let lid_mesh = lid.map(|[size, gap]| {
+        let z = -crate::lid::default_depth_m(&half).expect("depth");
+        half.waterplane_lid_with_gap(size, z, gap).expect("lid")
+    });
+    settings.low_speed_lid = lid.is_some();
+    let body = BemBody::new(&half, lid_mesh.as_ref()).expect("body");
+    let (rho, g) = (1025.0, 9.81);
+    let hs = moorsim_mesh::Hydrostatics::compute(&half, rho, g, [0.0; 3], None).expect("hydrostatics");
+    let cog = [hs.centre_of_buoyancy_m[0], 0.0, 13.32 - 18.9];
+    let props =
+        moorsim_mesh::MassProperties::from_radii_of_gyration(hs.displaced_mass_kg, cog, [14.77, 77.47, 79.3])
+            .expect("mass");
+    let with_mass =
+        moorsim_mesh::Hydrostatics::compute(&half, rho, g, [0.0; 3], Some(&props)).expect("hydrostatics");
+    let mut spec = floating_hemisphere_spec(settings, true, true);
+    spec.mass_matrix = props.mass_matrix([0.0; 3]);
+    spec.hydrostatic_stiffness = with_mass.stiffness;
+    spec.external_stiffness = [[0.0; 6]; 6];
+    let spring = 13.6 * 9806.65;
+    spec.external_stiffness[0][0] = spring;
+    spec.external_stiffness[1][1] = spring;
+    spec.external_stiffness[5][5] = spring * 50.0f64.powi(2);
+    spec.cog_m = cog;
+    (body, spec)
+}

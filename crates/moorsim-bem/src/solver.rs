@@ -212,8 +212,10 @@ pub struct SolverSettings {
     /// the Wigley hull at the lid-less level, and on the thesis tanker at a
     /// regular frequency it moves B₁ (far +1 %, near +4 %) about as much as the
     /// zero-speed drift (+2 / +4 %) (since dd19lid; docs/validation/bem.md).
-    /// Not yet the default: the case files refuse the lid with the drift
-    /// damping, and the tanker's B₁ with it is checked on one hull mesh only.
+    /// Not yet the default: in the tanker's band of irregular frequencies the
+    /// near-field B₁ with the lid lies 17–33 % above the far field on 48 × 12
+    /// and 36 × 8 per half, falling with the hull mesh and the lid's gap
+    /// (dd20lid), and the case files refuse the lid with the drift damping.
     pub low_speed_lid: bool,
 }
 

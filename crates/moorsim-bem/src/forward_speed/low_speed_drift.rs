@@ -157,6 +157,8 @@ pub(crate) struct ConvectiveKnobs {
     /// These motions in the near field in place of the O(τ) solve's at ω_e
     /// (the solve itself unchanged).
     pub motions: Option<[C; 6]>,
+    /// Term I, the waterline integral.
+    pub waterline: bool,
 }
 
 impl Default for ConvectiveKnobs {
@@ -174,6 +176,7 @@ impl Default for ConvectiveKnobs {
             o_tau_sigma1: true,
             o_tau_green: true,
             motions: None,
+            waterline: true,
         }
     }
 }
@@ -330,6 +333,7 @@ pub(crate) fn near_field_of_solution(
     } else {
         [0.0; 6]
     };
+    let wl = if knobs.waterline { wl } else { [0.0; 6] };
     for ((fc, w), cv) in f.iter_mut().zip(wl).zip(conv) {
         *fc += w - 0.5 * rho * u * cv;
     }
@@ -692,12 +696,15 @@ mod tests {
     /// 0.974) and lid choice (`DD20L_LID`, default "0,1"): the zero-speed
     /// near field of the O(τ) path and the far field (Kochin of
     /// [`crate::analysis::solve_frequency`]), the far-field B₁ (S at R = 200 m,
-    /// D = 150 m, 96 × 24) and the near-field B₁ with each O(U) piece off in
-    /// turn (ζ_r's −Uφₓ and U∇φ̄·∇φ; III's incident, disturbance and (∇W)∇φ
-    /// parts; τφ₁ in I and II; the zero-speed motions in place of those at
-    /// ω_e), U = ±`DD20L_U` (0.025 m/s), 36 × 8 per half (`DD20L_MESH`),
-    /// the double-body flow with the library's free-surface mesh. Run with
-    /// `--ignored --nocapture`.
+    /// D = 150 m, 96 × 24; also without τφ₁ or its parts) and the near-field
+    /// B₁ with term I or one O(U) piece off in turn (ζ_r's −Uφₓ and U∇φ̄·∇φ;
+    /// III's incident, disturbance and (∇W)∇φ parts; τφ₁, τσ₁ or the G₁ +
+    /// sheet part in I and II; the zero-speed motions in place of those at
+    /// ω_e; III's stencil), U = ±`DD20L_U` (0.025 m/s), 36 × 8 per half
+    /// (`DD20L_MESH`), the double-body flow with the library's free-surface
+    /// mesh; `DD20L_CASES=n` the first n cases only (1: the default, no far
+    /// split), `DD20L_LID_SIZE` (m) and `DD20L_LID_GAP` (lid panels, 0.5) the
+    /// lid's geometry. Run with `--ignored --nocapture`.
     #[test]
     #[ignore = "study: the tanker's near-field pieces with and without the lid, minutes"]
     fn thesis_tanker_near_field_pieces_study() {
@@ -791,6 +798,13 @@ mod tests {
                 );
                 let cases = [
                     ("default", d),
+                    (
+                        "no I (waterline)",
+                        ConvectiveKnobs {
+                            waterline: false,
+                            ..d
+                        },
+                    ),
                     (
                         "no zeta_r -U phi_x",
                         ConvectiveKnobs {

@@ -159,6 +159,10 @@ pub(crate) struct ConvectiveKnobs {
     pub motions: Option<[C; 6]>,
     /// Term I, the waterline integral.
     pub waterline: bool,
+    /// ζ_r's ∇φ₀ (in −Uφₓ and U∇φ̄·∇φ) from the field at each waterline
+    /// point moved this many panel radii off the hull along its normal, in
+    /// place of the segment panel's centroid velocity.
+    pub waterline_velocity_off_hull: Option<f64>,
 }
 
 impl Default for ConvectiveKnobs {
@@ -177,6 +181,7 @@ impl Default for ConvectiveKnobs {
             o_tau_green: true,
             motions: None,
             waterline: true,
+            waterline_velocity_off_hull: None,
         }
     }
 }
@@ -302,13 +307,31 @@ pub(crate) fn near_field_of_solution(
     let points: Vec<[f64; 3]> = segments.iter().map(|s| s.1).collect();
     let phi = potential_at_points(body, field.fs, &field.settings, &points, sigma);
     let phi1 = field.g1_part_at(body, &points, tau);
+    // ζ_r's zero-order disturbance velocity: the segment panel's centroid value, or the field off the hull
+    let off_hull = knobs.waterline_velocity_off_hull.map(|f| {
+        let shifted: Vec<[f64; 3]> = segments
+            .iter()
+            .map(|&(e, x, _)| {
+                let p = &body.elements[e].flat;
+                let y: [f64; 3] = std::array::from_fn(|c| x[c] + f * p.radius * p.normal[c]);
+                [y[0], y[1], y[2].min(0.0)]
+            })
+            .collect();
+        field_at_points(body, field.fs, &field.settings, &shifted, &field.sigma0)
+    });
+    let v0 = |p: usize, q: usize, e: usize, c: usize| -> C {
+        match &off_hull {
+            Some(v) => v[p][q].1[c],
+            None => field.velocity0[p][e][c],
+        }
+    };
     let zr: Vec<C> = segments
         .iter()
         .enumerate()
         .map(|(q, &(e, x, _))| {
             let (phi_i, _) = incident_deep(omega_rad_s, k, g, beta, x);
             let phi_d = dist(&|p| phi[p][q] + phi1[p][q].0 * tau);
-            let phi_dx = dist(&|p| field.velocity0[p][e][0]);
+            let phi_dx = dist(&|p| v0(p, q, e, 0));
             let x3 = xi[2] + xi[3] * x[1] - xi[4] * x[0];
             let uniform = if knobs.zeta_uniform {
                 phi_dx * u
@@ -319,7 +342,7 @@ pub(crate) fn near_field_of_solution(
             let zeta = match flow {
                 Some(fl) if knobs.zeta_steady => {
                     let wave = (omega_rad_s, k, g, beta);
-                    zeta + steady_convection(fl, e, wave, x, &|c| dist(&|p| field.velocity0[p][e][c])) * u
+                    zeta + steady_convection(fl, e, wave, x, &|c| dist(&|p| v0(p, q, e, c))) * u
                 }
                 _ => zeta,
             };
@@ -700,7 +723,7 @@ mod tests {
     /// B₁ with term I or one O(U) piece off in turn (ζ_r's −Uφₓ and U∇φ̄·∇φ;
     /// III's incident, disturbance and (∇W)∇φ parts; τφ₁, τσ₁ or the G₁ +
     /// sheet part in I and II; the zero-speed motions in place of those at
-    /// ω_e; III's stencil), U = ±`DD20L_U` (0.025 m/s), 36 × 8 per half
+    /// ω_e; ζ_r's velocity off the hull; III's stencil), U = ±`DD20L_U` (0.025 m/s), 36 × 8 per half
     /// (`DD20L_MESH`), the double-body flow with the library's free-surface
     /// mesh; `DD20L_CASES=n` the first n cases only (1: the default, no far
     /// split), `DD20L_LID_SIZE` (m) and `DD20L_LID_GAP` (lid panels, 0.5) the
@@ -802,6 +825,20 @@ mod tests {
                         "no I (waterline)",
                         ConvectiveKnobs {
                             waterline: false,
+                            ..d
+                        },
+                    ),
+                    (
+                        "zeta_r velocity 0.1 r off the hull",
+                        ConvectiveKnobs {
+                            waterline_velocity_off_hull: Some(0.1),
+                            ..d
+                        },
+                    ),
+                    (
+                        "zeta_r velocity 0.02 r off the hull",
+                        ConvectiveKnobs {
+                            waterline_velocity_off_hull: Some(0.02),
                             ..d
                         },
                     ),

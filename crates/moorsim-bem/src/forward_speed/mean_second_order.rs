@@ -521,6 +521,20 @@ mod tests {
         let cases = [
             ("default", d),
             (
+                "zeta_r velocity 0.02 r off the hull",
+                ConvectiveKnobs {
+                    waterline_velocity_off_hull: Some(0.02),
+                    ..d
+                },
+            ),
+            (
+                "zeta_r velocity 0.1 r off the hull",
+                ConvectiveKnobs {
+                    waterline_velocity_off_hull: Some(0.1),
+                    ..d
+                },
+            ),
+            (
                 "no zeta_r steady",
                 ConvectiveKnobs {
                     zeta_steady: false,

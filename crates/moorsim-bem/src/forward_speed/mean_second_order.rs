@@ -432,10 +432,15 @@ mod tests {
     /// The free Wigley hull L = 10 m, B = 1 m, T = 0.625 m of
     /// tests/forward_speed.rs (`wigley_case`, 32 × 8 per half) with the
     /// settings of `spec`.
-    fn wigley(mut spec: AnalysisSpec) -> (BemBody, AnalysisSpec) {
+    fn wigley(spec: AnalysisSpec) -> (BemBody, AnalysisSpec) {
+        wigley_on_mesh(spec, 32, 8)
+    }
+
+    /// [`wigley`] on `along` × `girth` panels per half.
+    fn wigley_on_mesh(mut spec: AnalysisSpec, along: usize, girth: usize) -> (BemBody, AnalysisSpec) {
         let (rho, g) = (spec.water.rho_kg_m3, spec.water.g_m_s2);
         let (l, bm, t) = (10.0, 1.0, 0.625);
-        let half = moorsim_mesh::generators::wigley(l, bm, t, 32, 8, true).expect("mesh");
+        let half = moorsim_mesh::generators::wigley(l, bm, t, along, girth, true).expect("mesh");
         let quarter = half
             .symmetric_part(moorsim_mesh::Symmetry {
                 yz_plane: true,
@@ -770,5 +775,161 @@ mod tests {
             -uniform,
             pressure[1]
         );
+    }
+
+    /// Study (dd21z): ζ_r's zero-order velocity at the waterline, the segment
+    /// panel's centroid value (the default) or the field `f` panel radii off
+    /// the hull at the waterline points (`waterline_velocity_off_hull`), over
+    /// the mesh, against the far field at a step with τK_eR ≲ 0.02 at S.
+    /// `DD21Z_BODY`: `tanker` (36 × 8 per half, 0.69 / 0.785 rad/s, ±0.025
+    /// m/s, S at R = 200 m, D = 150 m, 96 × 24, no lid), `cylinder` (the fixed
+    /// R = 1 m, T = 2 m, 32 × (4 + 8), KR = 1 / 1.5, ±0.0125 m/s, S at
+    /// R = 2.5 m, D = 3 m), `hemisphere` (32 × 10, KR = 1, ±0.025 m/s, S at
+    /// R = 2.5 m, D = 3 m), `wigley` (the free hull, 32 × 8, kL = 5 / 8,
+    /// ±0.0125 m/s, S at R = 6.5 m, D = 4 m); `DD21Z_MESH` (comma list),
+    /// `DD21Z_W` (rad/s), `DD21Z_U` (m/s), `DD21Z_OFF` (f, 0 the centroid
+    /// form; default 0, 0.01, 0.02, 0.05), `DD21Z_FAR=0` skips the far field.
+    /// The double-body flow, R_F = 8 r_wl. Run with `--ignored --nocapture`.
+    #[test]
+    #[ignore = "study: ζ_r's waterline velocity over the mesh, minutes on the tanker"]
+    fn waterline_velocity_off_hull_mesh_study() {
+        use super::super::far_field::far_field_of_solution;
+        use super::super::low_speed_drift::{ConvectiveKnobs, near_field_of_solution};
+        use super::super::solve::LowSpeedFrequency;
+        let env = |name: &str, default: &str| -> Vec<f64> {
+            std::env::var(name)
+                .unwrap_or_else(|_| default.to_string())
+                .split(',')
+                .map(|v| v.trim().parse().expect("number"))
+                .collect()
+        };
+        let which = std::env::var("DD21Z_BODY").unwrap_or_else(|_| "hemisphere".to_string());
+        let settings = SolverSettings {
+            low_speed_basis_flow: BasisFlow::DoubleBody(FreeSurfaceMesh::default()),
+            ..SolverSettings::default()
+        };
+        let g = 9.81_f64;
+        let cs = |radius_m: f64, depth_m: f64, n_theta: usize, n_depth: usize| ControlSurface {
+            radius_m,
+            depth_m,
+            n_theta,
+            n_depth,
+        };
+        let ((body, spec), w_default, u_default, surface, unit) = match which.as_str() {
+            "tanker" => {
+                let m = env("DD21Z_MESH", "36,8");
+                let bs =
+                    super::super::test_bodies::thesis_tanker(m[0] as usize, m[1] as usize, None, settings);
+                (
+                    bs,
+                    "0.69,0.785".to_string(),
+                    "0.025",
+                    cs(200.0, 150.0, 96, 24),
+                    9806.65,
+                )
+            }
+            "cylinder" => {
+                let m = env("DD21Z_MESH", "32,4,8");
+                let half = moorsim_mesh::generators::vertical_cylinder(
+                    1.0,
+                    2.0,
+                    m[0] as usize,
+                    m[1] as usize,
+                    m[2] as usize,
+                    false,
+                    true,
+                )
+                .expect("mesh");
+                let quarter = half
+                    .symmetric_part(moorsim_mesh::Symmetry {
+                        yz_plane: true,
+                        ..half.symmetry
+                    })
+                    .expect("quarter");
+                let mut spec = super::super::test_bodies::floating_hemisphere_spec(settings, true, true);
+                spec.external_stiffness =
+                    std::array::from_fn(|i| std::array::from_fn(|j| if i == j { 1.0e12 } else { 0.0 }));
+                let w = format!("{},{}", g.sqrt(), (1.5 * g).sqrt());
+                (
+                    (BemBody::new(&quarter, None).expect("body"), spec),
+                    w,
+                    "0.0125",
+                    cs(2.5, 3.0, 64, 16),
+                    1.0,
+                )
+            }
+            "wigley" => {
+                let m = env("DD21Z_MESH", "32,8");
+                let spec = super::super::test_bodies::floating_hemisphere_spec(settings, true, true);
+                let w = format!("{},{}", (0.5 * g).sqrt(), (0.8 * g).sqrt());
+                (
+                    wigley_on_mesh(spec, m[0] as usize, m[1] as usize),
+                    w,
+                    "0.0125",
+                    cs(6.5, 4.0, 64, 16),
+                    1.0,
+                )
+            }
+            _ => {
+                let m = env("DD21Z_MESH", "32,10");
+                let spec = super::super::test_bodies::floating_hemisphere_spec(settings, true, true);
+                let w = format!("{}", g.sqrt());
+                (
+                    (hemisphere_body(m[0] as usize, m[1] as usize), spec),
+                    w,
+                    "0.025",
+                    cs(2.5, 3.0, 64, 16),
+                    1.0,
+                )
+            }
+        };
+        let u = env("DD21Z_U", u_default)[0];
+        let offsets = env("DD21Z_OFF", "0,0.01,0.02,0.05");
+        let with_far = env("DD21Z_FAR", "1")[0] > 0.0;
+        let flow = basis_flow(
+            &body,
+            spec.settings.low_speed_basis_flow,
+            spec.settings.near_field_ratio,
+        )
+        .expect("flow");
+        let flow = flow.as_ref();
+        for w in env("DD21Z_W", &w_default) {
+            let [plus, minus] =
+                [u, -u].map(|s| solve_low_speed_with_flow(&body, &spec, w, 180.0, s, flow).expect("solve"));
+            let far_b1 = with_far.then(|| {
+                let f = |s: f64, sol: &(LowSpeedFrequency, LowSpeedField)| {
+                    far_field_of_solution(
+                        &body,
+                        &spec,
+                        (w, 180.0, s),
+                        (&sol.0, &sol.1),
+                        &surface,
+                        flow,
+                        (true, true),
+                    )[0]
+                };
+                -(f(u, &plus) - f(-u, &minus)) / (2.0 * u)
+            });
+            let tau_k_r = u * w / g * (w * w / g) * surface.radius_m;
+            for &off in &offsets {
+                let knobs = ConvectiveKnobs {
+                    waterline_velocity_off_hull: (off > 0.0).then_some(off),
+                    ..ConvectiveKnobs::default()
+                };
+                let near = |s: f64, sol: &(LowSpeedFrequency, LowSpeedField)| {
+                    near_field_of_solution(&body, &spec, (w, 180.0, s), (&sol.0, &sol.1), flow, knobs)
+                        .expect("near")[0]
+                };
+                let near_b1 = -(near(u, &plus) - near(-u, &minus)) / (2.0 * u);
+                let far_text = far_b1.map_or(String::new(), |f| {
+                    format!(" far {:.4} near/far {:.4}", f / unit, near_b1 / f)
+                });
+                println!(
+                    "{which} {} panels ω {w:.4} ±{u} (τkR {tau_k_r:.3}) off-hull {off}: B1 near {:.4}{far_text}",
+                    body.n_body,
+                    near_b1 / unit
+                );
+            }
+        }
     }
 }

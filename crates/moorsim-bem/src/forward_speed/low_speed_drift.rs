@@ -161,7 +161,11 @@ pub(crate) struct ConvectiveKnobs {
     pub waterline: bool,
     /// ζ_r's ∇φ₀ (in −Uφₓ and U∇φ̄·∇φ) from the field at each waterline
     /// point moved this many panel radii off the hull along its normal, in
-    /// place of the segment panel's centroid velocity.
+    /// place of the segment panel's centroid velocity. Not the default: the
+    /// two converge to each other at O(h), but the off-hull form is further
+    /// from the far field on the fixed cylinder and on the tanker's finer
+    /// meshes at 0.785 rad/s (`mean_second_order`'s
+    /// `waterline_velocity_off_hull_mesh_study`, docs/validation/bem.md).
     pub waterline_velocity_off_hull: Option<f64>,
 }
 

@@ -190,6 +190,44 @@ impl Default for ConvectiveKnobs {
     }
 }
 
+#[cfg(test)]
+impl ConvectiveKnobs {
+    /// III's difference stencil varied about `self` (ε/r 0.25 and 1, d/r
+    /// 0.125 and 0.5): the pieces studies' stencil cases.
+    pub(crate) fn stencil_variants(self) -> [(&'static str, ConvectiveKnobs); 4] {
+        [
+            (
+                "eps 0.25",
+                ConvectiveKnobs {
+                    eps_over_radius: 0.25,
+                    ..self
+                },
+            ),
+            (
+                "eps 1.0",
+                ConvectiveKnobs {
+                    eps_over_radius: 1.0,
+                    ..self
+                },
+            ),
+            (
+                "d 0.125",
+                ConvectiveKnobs {
+                    step_over_radius: 0.125,
+                    ..self
+                },
+            ),
+            (
+                "d 0.5",
+                ConvectiveKnobs {
+                    step_over_radius: 0.5,
+                    ..self
+                },
+            ),
+        ]
+    }
+}
+
 impl ConvectiveKnobs {
     /// The weights that extrapolate the values at ε … nε to the surface.
     fn extrapolation(&self) -> &'static [f64] {
@@ -913,36 +951,9 @@ mod tests {
                             ..d
                         },
                     ),
-                    (
-                        "eps 0.25",
-                        ConvectiveKnobs {
-                            eps_over_radius: 0.25,
-                            ..d
-                        },
-                    ),
-                    (
-                        "eps 1.0",
-                        ConvectiveKnobs {
-                            eps_over_radius: 1.0,
-                            ..d
-                        },
-                    ),
-                    (
-                        "d 0.125",
-                        ConvectiveKnobs {
-                            step_over_radius: 0.125,
-                            ..d
-                        },
-                    ),
-                    (
-                        "d 0.5",
-                        ConvectiveKnobs {
-                            step_over_radius: 0.5,
-                            ..d
-                        },
-                    ),
                 ];
-                for (name, knobs) in cases.into_iter().take(n_cases) {
+                let cases = cases.into_iter().chain(d.stencil_variants());
+                for (name, knobs) in cases.take(n_cases) {
                     let near = |s: f64, sol: &(LowSpeedFrequency, LowSpeedField)| {
                         near_field_of_solution(&body, &spec, (w, 180.0, s), (&sol.0, &sol.1), flow, knobs)
                             .expect("near")[0]

@@ -565,34 +565,6 @@ mod tests {
                     ..d
                 },
             ),
-            (
-                "eps 0.25",
-                ConvectiveKnobs {
-                    eps_over_radius: 0.25,
-                    ..d
-                },
-            ),
-            (
-                "eps 1.0",
-                ConvectiveKnobs {
-                    eps_over_radius: 1.0,
-                    ..d
-                },
-            ),
-            (
-                "d 0.125",
-                ConvectiveKnobs {
-                    step_over_radius: 0.125,
-                    ..d
-                },
-            ),
-            (
-                "d 0.5",
-                ConvectiveKnobs {
-                    step_over_radius: 0.5,
-                    ..d
-                },
-            ),
             ("1 level", ConvectiveKnobs { levels: 1, ..d }),
             ("3 levels", ConvectiveKnobs { levels: 3, ..d }),
             (
@@ -604,6 +576,7 @@ mod tests {
                 },
             ),
         ];
+        let cases: Vec<_> = cases.into_iter().chain(d.stencil_variants()).collect();
         let n_cases = if std::env::var("DD19N_R").is_ok() {
             1
         } else {

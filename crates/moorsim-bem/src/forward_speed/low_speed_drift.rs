@@ -192,6 +192,41 @@ impl Default for ConvectiveKnobs {
 
 #[cfg(test)]
 impl ConvectiveKnobs {
+    /// The near field's O(U) pieces switched off one at a time about `self`
+    /// (ζ_r's ∇φ̄·∇φ, III's incident and disturbance convection, (∇W)∇φ).
+    pub(crate) fn pieces_off(self) -> [(&'static str, ConvectiveKnobs); 4] {
+        [
+            (
+                "no zeta_r steady",
+                ConvectiveKnobs {
+                    zeta_steady: false,
+                    ..self
+                },
+            ),
+            (
+                "no III incident conv",
+                ConvectiveKnobs {
+                    incident: false,
+                    ..self
+                },
+            ),
+            (
+                "no III disturbance conv",
+                ConvectiveKnobs {
+                    disturbance: false,
+                    ..self
+                },
+            ),
+            (
+                "no III (grad W) grad phi",
+                ConvectiveKnobs {
+                    hessian: false,
+                    ..self
+                },
+            ),
+        ]
+    }
+
     /// III's difference stencil varied about `self` (ε/r 0.25 and 1, d/r
     /// 0.125 and 0.5): the pieces studies' stencil cases.
     pub(crate) fn stencil_variants(self) -> [(&'static str, ConvectiveKnobs); 4] {
@@ -789,13 +824,7 @@ mod tests {
         use super::super::far_field::far_drift_with_flow;
         use super::super::free_surface_forcing::FreeSurfaceMesh;
         use crate::control_surface::ControlSurface;
-        let env = |name: &str, default: &str| -> Vec<f64> {
-            std::env::var(name)
-                .unwrap_or_else(|_| default.to_string())
-                .split(',')
-                .map(|v| v.trim().parse().expect("number"))
-                .collect()
-        };
+        let env = super::super::test_bodies::env_list;
         let mesh = env("DD20L_MESH", "36,8");
         let u = env("DD20L_U", "0.025")[0];
         let cs = ControlSurface {
@@ -904,25 +933,6 @@ mod tests {
                         },
                     ),
                     (
-                        "no zeta_r steady",
-                        ConvectiveKnobs {
-                            zeta_steady: false,
-                            ..d
-                        },
-                    ),
-                    ("no III incident conv", ConvectiveKnobs { incident: false, ..d }),
-                    (
-                        "no III disturbance conv",
-                        ConvectiveKnobs {
-                            disturbance: false,
-                            ..d
-                        },
-                    ),
-                    (
-                        "no III (grad W) grad phi",
-                        ConvectiveKnobs { hessian: false, ..d },
-                    ),
-                    (
                         "no tau phi1 in I, II",
                         ConvectiveKnobs {
                             o_tau_sigma1: false,
@@ -952,7 +962,10 @@ mod tests {
                         },
                     ),
                 ];
-                let cases = cases.into_iter().chain(d.stencil_variants());
+                let cases = cases
+                    .into_iter()
+                    .chain(d.pieces_off())
+                    .chain(d.stencil_variants());
                 for (name, knobs) in cases.take(n_cases) {
                     let near = |s: f64, sol: &(LowSpeedFrequency, LowSpeedField)| {
                         near_field_of_solution(&body, &spec, (w, 180.0, s), (&sol.0, &sol.1), flow, knobs)

@@ -540,25 +540,6 @@ mod tests {
                 },
             ),
             (
-                "no zeta_r steady",
-                ConvectiveKnobs {
-                    zeta_steady: false,
-                    ..d
-                },
-            ),
-            ("no III incident conv", ConvectiveKnobs { incident: false, ..d }),
-            (
-                "no III disturbance conv",
-                ConvectiveKnobs {
-                    disturbance: false,
-                    ..d
-                },
-            ),
-            (
-                "no III (grad W) grad phi",
-                ConvectiveKnobs { hessian: false, ..d },
-            ),
-            (
                 "III -U d_x grad phi",
                 ConvectiveKnobs {
                     uniform_direction: true,
@@ -576,7 +557,11 @@ mod tests {
                 },
             ),
         ];
-        let cases: Vec<_> = cases.into_iter().chain(d.stencil_variants()).collect();
+        let cases: Vec<_> = cases
+            .into_iter()
+            .chain(d.pieces_off())
+            .chain(d.stencil_variants())
+            .collect();
         let n_cases = if std::env::var("DD19N_R").is_ok() {
             1
         } else {
@@ -769,13 +754,7 @@ mod tests {
         use super::super::far_field::far_field_of_solution;
         use super::super::low_speed_drift::{ConvectiveKnobs, near_field_of_solution};
         use super::super::solve::LowSpeedFrequency;
-        let env = |name: &str, default: &str| -> Vec<f64> {
-            std::env::var(name)
-                .unwrap_or_else(|_| default.to_string())
-                .split(',')
-                .map(|v| v.trim().parse().expect("number"))
-                .collect()
-        };
+        let env = super::super::test_bodies::env_list;
         let which = std::env::var("DD21Z_BODY").unwrap_or_else(|_| "hemisphere".to_string());
         let settings = SolverSettings {
             low_speed_basis_flow: BasisFlow::DoubleBody(FreeSurfaceMesh::default()),

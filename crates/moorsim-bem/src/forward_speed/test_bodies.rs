@@ -106,3 +106,13 @@ pub(crate) fn thesis_tanker(
     spec.cog_m = cog;
     (body, spec)
 }
+
+/// A study's comma list of numbers from the environment variable `name`, or
+/// `default` (e.g. "36,8").
+pub(crate) fn env_list(name: &str, default: &str) -> Vec<f64> {
+    std::env::var(name)
+        .unwrap_or_else(|_| default.to_string())
+        .split(',')
+        .map(|v| v.trim().parse().expect("number"))
+        .collect()
+}

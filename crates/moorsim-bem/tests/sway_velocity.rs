@@ -9,8 +9,10 @@
 
 use moorsim_bem::BemBody;
 use moorsim_bem::analysis::AnalysisSpec;
+use moorsim_bem::control_surface::ControlSurface;
 use moorsim_bem::forward_speed::{
-    WaveDriftDamping, mean_drift_low_speed, sway_wave_drift_damping, wave_drift_damping,
+    WaveDriftDamping, mean_drift_low_speed, sway_wave_drift_damping, sway_wave_drift_damping_far,
+    wave_drift_damping, wave_drift_damping_far,
 };
 
 use crate::common;
@@ -179,5 +181,136 @@ fn wigley_sway_velocity_mirror_relations_with_and_without_symmetry() {
         );
         let big_q = q135.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         assert!(rel(q45[c], fore_aft[c] * q135[c], big_q) < 1e-6, "fore-aft k {c}");
+    }
+}
+
+/// The far field of the sway stream (`sway_wave_drift_damping_far`) on the
+/// fixed cylinder of [`cylinder_sway_velocity_is_the_turned_surge_velocity_and_against_aranha`]
+/// is the surge one turned back: D₂₂(90°) = D₁₁(0°), D₁₂(90°) = −D₂₁(0°),
+/// to 1e-6 of the largest (the same 96 panels in another order, the control
+/// surface invariant under the turn). 4 low-speed solves on 24 stored panels.
+#[test]
+fn cylinder_sway_far_field_is_the_turned_surge_far_field() {
+    let (b, mut s) = fixed_cylinder();
+    s.far_field_drift = true;
+    let cs = ControlSurface {
+        radius_m: 2.5,
+        depth_m: 3.0,
+        n_theta: 64,
+        n_depth: 16,
+    };
+    let (omega, u) = (G.sqrt(), 0.05);
+    let w = sway_wave_drift_damping_far(&b, &s, omega, 90.0, u, &cs).expect("sway far");
+    let d = wave_drift_damping_far(&b, &s, omega, 0.0, u, &cs).expect("surge far");
+    println!(
+        "far: sway β 90 D·2 {:?}; surge β 0 D·1 {:?}",
+        &w.b1[..2],
+        &d.b1[..2]
+    );
+    let big = d.b1[0].abs().max(d.b1[1].abs());
+    assert!(rel(w.b1[1], d.b1[0], big) < 1e-6, "{} vs {}", w.b1[1], d.b1[0]);
+    assert!(rel(w.b1[0], -d.b1[1], big) < 1e-6, "{} vs {}", w.b1[0], -d.b1[1]);
+}
+
+/// Study (issue 17, dd21v): are the sway derivatives the database stores,
+/// D₁₂, D₂₂, D₆₂ = −∂X̄_k/∂V, mesh-converged on hulls with sharp ends (the
+/// cross stream turns round the stems and the keel, where the double-body
+/// m-terms are not integrable: docs/theory/bem.md §7)? Beside them the surge
+/// ones D₁₁, D₂₁, D₆₁ (the stream meets the stems head-on), the near field
+/// at the step `DD21V_U`, and the far field (x, y forces) at a step that
+/// keeps τK_eR ≤ 0.02 at the control surface (τ = Uω/g; the smaller of
+/// `DD21V_U` and that). Environment: `DD21V_CASE=wigley` (the free Wigley
+/// hull of `wigley_case_on_mesh`, S at R = 6.5 m, D = 4 m) or `tanker`
+/// (`tanker_case`, S at R = 200 m, D = 150 m, 96 × 24); `DD21V_MESH` (pairs
+/// along, girth per half; default 32,8,48,12 / 24,6,36,8); `DD21V_W`
+/// (rad/s; default kL = 5, 8 / 0.69, 0.88 rad/s); `DD21V_BETA=180,135`;
+/// `DD21V_U` (m/s; 0.0125 / 0.025); `DD21V_BASIS=1` (double body with its
+/// free-surface forcing, the default) or `0` (the uniform stream);
+/// `DD21V_FAR=1` (0 skips the far field), `DD21V_SURGE=1` (0 skips the surge
+/// ones). Numbers: docs/validation/bem.md (dd21v). Run with
+/// `--ignored --exact … --nocapture`.
+#[test]
+#[ignore = "study: the sway derivatives over meshes, minutes per mesh"]
+fn sway_derivatives_mesh_convergence_study() {
+    use moorsim_bem::forward_speed::{BasisFlow, FreeSurfaceMesh};
+    let env = crate::forward_speed_far::dd17j_env;
+    let tanker = std::env::var("DD21V_CASE").is_ok_and(|c| c == "tanker");
+    let (mesh_default, w_default, u_default) = if tanker {
+        ("24,6,36,8", "0.69,0.88".to_string(), "0.025")
+    } else {
+        let w = |kl: f64| (kl / 10.0 * G).sqrt();
+        ("32,8,48,12", format!("{},{}", w(5.0), w(8.0)), "0.0125")
+    };
+    let cs = if tanker {
+        ControlSurface {
+            radius_m: 200.0,
+            depth_m: 150.0,
+            n_theta: 96,
+            n_depth: 24,
+        }
+    } else {
+        ControlSurface {
+            radius_m: 6.5,
+            depth_m: 4.0,
+            n_theta: 64,
+            n_depth: 16,
+        }
+    };
+    let u = env("DD21V_U", u_default)[0];
+    let on = |name: &str| env(name, "1")[0] > 0.0;
+    let (far_on, surge_on) = (on("DD21V_FAR"), on("DD21V_SURGE"));
+    let basis = if on("DD21V_BASIS") {
+        BasisFlow::DoubleBody(FreeSurfaceMesh::default())
+    } else {
+        BasisFlow::Uniform
+    };
+    for m in env("DD21V_MESH", mesh_default).chunks_exact(2) {
+        let (along, girth) = (m[0] as usize, m[1] as usize);
+        let (b, mut s) = if tanker {
+            let (b, s, _) = crate::forward_speed::tanker_case(along, girth);
+            (b, s)
+        } else {
+            crate::forward_speed::wigley_case_on_mesh(along, girth)
+        };
+        s.far_field_drift = true;
+        s.settings.low_speed_basis_flow = basis;
+        for omega in env("DD21V_W", &w_default) {
+            let k = omega * omega / G;
+            let u_far = u.min(0.02 * G / (omega * k * cs.radius_m));
+            for beta in env("DD21V_BETA", "180,135") {
+                let label = format!(
+                    "{} {along} × {girth} ω {omega:.4} β {beta}",
+                    if tanker { "tanker" } else { "Wigley" }
+                );
+                let sway = sway_wave_drift_damping(&b, &s, omega, beta, u).expect("sway").b1;
+                println!(
+                    "{label} U ±{u}: sway near D12 {:.4e} D22 {:.4e} D62 {:.4e}",
+                    sway[0], sway[1], sway[5]
+                );
+                if surge_on {
+                    let d = wave_drift_damping(&b, &s, omega, beta, u).expect("surge").b1;
+                    println!(
+                        "{label} U ±{u}: surge near D11 {:.4e} D21 {:.4e} D61 {:.4e}",
+                        d[0], d[1], d[5]
+                    );
+                }
+                if far_on {
+                    let f = sway_wave_drift_damping_far(&b, &s, omega, beta, u_far, &cs)
+                        .expect("far")
+                        .b1;
+                    print!(
+                        "{label} U ±{u_far:.4}: sway far D12 {:.4e} D22 {:.4e}",
+                        f[0], f[1]
+                    );
+                    if surge_on {
+                        let d = wave_drift_damping_far(&b, &s, omega, beta, u_far, &cs)
+                            .expect("far")
+                            .b1;
+                        print!("; surge far D11 {:.4e} D21 {:.4e}", d[0], d[1]);
+                    }
+                    println!();
+                }
+            }
+        }
     }
 }

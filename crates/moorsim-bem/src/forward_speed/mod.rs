@@ -43,4 +43,6 @@ pub use mean_second_order::{SteadySecondOrderB1, steady_second_order_b1};
 pub use solve::{
     LowSpeedFrequency, basis_flow, encounter_frequency, solve_low_speed, solve_low_speed_given_flow,
 };
-pub use sway_velocity::{sway_wave_drift_damping, sway_wave_drift_damping_table};
+pub use sway_velocity::{
+    sway_wave_drift_damping, sway_wave_drift_damping_far, sway_wave_drift_damping_table,
+};

@@ -27,10 +27,12 @@ use moorsim_core::Result;
 use moorsim_hydro::hydro_db::WaveDriftDampingTable;
 
 use super::double_body::DoubleBodyFlow;
+use super::far_field::wave_drift_damping_far;
 use super::low_speed_drift::{WaveDriftDamping, low_speed_method, wave_drift_damping_with_flow};
 use super::solve::basis_flow;
 use crate::analysis::AnalysisSpec;
 use crate::body::BemBody;
+use crate::control_surface::ControlSurface;
 
 type Matrix6 = [[f64; 6]; 6];
 
@@ -103,6 +105,31 @@ fn sway_on_turned(
         speed_m_s,
         flow,
     )?;
+    Ok(WaveDriftDamping {
+        heading_deg,
+        drift_minus: turn_back6(d.drift_minus),
+        drift_plus: turn_back6(d.drift_plus),
+        b1: turn_back6(d.b1),
+        ..d
+    })
+}
+
+/// D_k2 (k = 1, 2: the x, y forces; the others NaN) of one heading and
+/// fluid-frame frequency by the far field, [`super::wave_drift_damping_far`]
+/// on the turned body (module docs) with the control surface `cs` (a
+/// vertical cylinder about the z axis: the turn leaves it unchanged), the
+/// check of [`sway_wave_drift_damping`]. The step `speed_m_s` must keep
+/// τK_eR ≲ 0.02 at the control surface, as for the surge derivatives.
+pub fn sway_wave_drift_damping_far(
+    body: &BemBody,
+    spec: &AnalysisSpec,
+    omega_rad_s: f64,
+    heading_deg: f64,
+    speed_m_s: f64,
+    cs: &ControlSurface,
+) -> Result<WaveDriftDamping> {
+    let (b, s) = turned_problem(body, spec);
+    let d = wave_drift_damping_far(&b, &s, omega_rad_s, heading_deg - 90.0, speed_m_s, cs)?;
     Ok(WaveDriftDamping {
         heading_deg,
         drift_minus: turn_back6(d.drift_minus),

@@ -212,6 +212,34 @@ fn cylinder_sway_far_field_is_the_turned_surge_far_field() {
     assert!(rel(w.b1[0], -d.b1[1], big) < 1e-6, "{} vs {}", w.b1[0], -d.b1[1]);
 }
 
+/// Aranha's (1994) vector form of a slow velocity along `alpha_deg` (0
+/// surge, 90° sway) from our zero-speed near-field drift P_k(ω, β), k = 1,
+/// 2, 6: (ω/g)[4 cos β′ P_k + ω cos β′ ∂P_k/∂ω − 2 sin β′ ∂P_k/∂β], β′ =
+/// β − α (`moorsim_hydro::aranha_drift_damping`), the derivatives by
+/// central differences at ±2 % of ω and ±2°.
+fn aranha_vector(b: &BemBody, s: &AnalysisSpec, omega: f64, beta_deg: f64, alpha_deg: f64) -> [f64; 3] {
+    let p = |w: f64, beta: f64| {
+        let f = mean_drift_low_speed(b, s, w, beta, 0.0)
+            .expect("zero speed")
+            .near_field;
+        [f[0], f[1], f[5]]
+    };
+    let (h, db) = (0.02 * omega, 2.0);
+    let (p0, pw, mw, pb, mb) = (
+        p(omega, beta_deg),
+        p(omega + h, beta_deg),
+        p(omega - h, beta_deg),
+        p(omega, beta_deg + db),
+        p(omega, beta_deg - db),
+    );
+    let (sb, cb) = (beta_deg - alpha_deg).to_radians().sin_cos();
+    std::array::from_fn(|k| {
+        let dp_dw = (pw[k] - mw[k]) / (2.0 * h);
+        let dp_db = (pb[k] - mb[k]) / (2.0 * db.to_radians());
+        (omega / G) * (4.0 * cb * p0[k] + omega * cb * dp_dw - 2.0 * sb * dp_db)
+    })
+}
+
 /// Study (issue 17, dd21v): are the sway derivatives the database stores,
 /// D₁₂, D₂₂, D₆₂ = −∂X̄_k/∂V, mesh-converged on hulls with sharp ends (the
 /// cross stream turns round the stems and the keel, where the double-body
@@ -226,8 +254,9 @@ fn cylinder_sway_far_field_is_the_turned_surge_far_field() {
 /// (rad/s; default kL = 5, 8 / 0.69, 0.88 rad/s); `DD21V_BETA=180,135`;
 /// `DD21V_U` (m/s; 0.0125 / 0.025); `DD21V_BASIS=1` (double body with its
 /// free-surface forcing, the default) or `0` (the uniform stream);
-/// `DD21V_FAR=1` (0 skips the far field), `DD21V_SURGE=1` (0 skips the surge
-/// ones). Numbers: docs/validation/bem.md (dd21v). Run with
+/// `DD21V_FAR=1` (0 skips the far field), `DD21V_SURGE=1`, `DD21V_SWAY=1`
+/// (0 skips the surge / the sway near field), `DD21V_ARANHA=0` (1: Aranha's
+/// vector form from the zero-speed drift, [`aranha_vector`]). Numbers: docs/validation/bem.md (dd21v). Run with
 /// `--ignored --exact … --nocapture`.
 #[test]
 #[ignore = "study: the sway derivatives over meshes, minutes per mesh"]
@@ -282,11 +311,23 @@ fn sway_derivatives_mesh_convergence_study() {
                     "{} {along} × {girth} ω {omega:.4} β {beta}",
                     if tanker { "tanker" } else { "Wigley" }
                 );
-                let sway = sway_wave_drift_damping(&b, &s, omega, beta, u).expect("sway").b1;
-                println!(
-                    "{label} U ±{u}: sway near D12 {:.4e} D22 {:.4e} D62 {:.4e}",
-                    sway[0], sway[1], sway[5]
-                );
+                if on("DD21V_SWAY") {
+                    let sway = sway_wave_drift_damping(&b, &s, omega, beta, u).expect("sway").b1;
+                    println!(
+                        "{label} U ±{u}: sway near D12 {:.4e} D22 {:.4e} D62 {:.4e}",
+                        sway[0], sway[1], sway[5]
+                    );
+                }
+                if env("DD21V_ARANHA", "0")[0] > 0.0 {
+                    let (sway, surge) = (
+                        aranha_vector(&b, &s, omega, beta, 90.0),
+                        aranha_vector(&b, &s, omega, beta, 0.0),
+                    );
+                    println!(
+                        "{label}: Aranha sway D12 {:.4e} D22 {:.4e} D62 {:.4e}; surge D11 {:.4e} D21 {:.4e} D61 {:.4e}",
+                        sway[0], sway[1], sway[2], surge[0], surge[1], surge[2]
+                    );
+                }
                 if surge_on {
                     let d = wave_drift_damping(&b, &s, omega, beta, u).expect("surge").b1;
                     println!(

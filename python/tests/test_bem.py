@@ -207,6 +207,9 @@ def test_wave_drift_damping_bad_inputs_name_the_argument(small_hemisphere):
     with pytest.raises(moorsim.Error, match="deep water"):
         moorsim.bem.solve(small_hemisphere, [3.0], [180.0], mass=hemisphere_mass(), water_depth_m=10.0,
                           drift_damping_speed_m_s=0.05)
+    with pytest.raises(moorsim.Error, match="lid"):
+        moorsim.bem.solve(small_hemisphere, [3.0], [180.0], mass=hemisphere_mass(), lid=True,
+                          drift_damping_speed_m_s=0.05)
     with pytest.raises(moorsim.Error, match="speed step"):
         moorsim.bem.solve(small_hemisphere, [3.0], [180.0], mass=hemisphere_mass(),
                           drift_damping_speed_m_s=-0.05)

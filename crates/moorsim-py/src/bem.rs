@@ -162,6 +162,12 @@ pub fn solve(
     drift_damping_velocity_dofs: Vec<String>,
 ) -> PyResult<PyHydroDb> {
     let lid = lid_of(lid)?;
+    if drift_damping_speed_m_s.is_some() && !matches!(lid, Lid::None) {
+        return Err(invalid(
+            "lid",
+            "the low-speed wave drift damping (drift_damping_speed_m_s) does not support the irregular-frequency lid yet (docs/theory/bem.md §7): pass lid=None, or solve the database with the lid and the drift damping without it",
+        ));
+    }
     let water = water(depth_m, rho_kg_m3, g_m_s2)?;
     let (far, near) = drift_flags(&drift)?;
     let damping_dofs = velocity_dofs(&drift_damping_velocity_dofs)?;

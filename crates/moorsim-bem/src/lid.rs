@@ -50,6 +50,42 @@ pub fn default_lid(hull: &Mesh, panel_size_m: f64) -> Result<Mesh> {
     hull.waterplane_lid_with_gap(panel_size_m, z_m, if gap_m.is_finite() { gap_m } else { 0.0 })
 }
 
+/// An estimate of the hull's first irregular frequency, rad/s: the first
+/// interior Dirichlet eigenfrequency of the box round its waterplane and
+/// draft (L × B the full body's extent at the waterline, T its deepest point):
+/// φ = sin(πx/L) sin(πy/B) sinh k(z + T) with φ_z = Kφ on the waterplane,
+///
+/// ```text
+/// k = π √(1/L² + 1/B²),   ω² = g k coth(kT)
+/// ```
+///
+/// (John 1950; Ohmatsu 1975: the source method's integral equation is
+/// singular there and above at the interior modes). Exact for a box; for a
+/// body inside the box (a ship's tapered ends, a cylinder) the interior
+/// domain is smaller, its eigenvalues larger, so this is about a lower bound
+/// (a vertical cylinder: 0.96 of its J₀ mode's ω). It does not depend on the
+/// water depth (the interior problem does not see the bottom). `None` for a
+/// hull without a waterline.
+pub fn first_irregular_frequency_estimate_rad_s(hull: &Mesh, g_m_s2: f64) -> Option<f64> {
+    let full = hull.full();
+    let scale = full.bounding_size_m().max(1e-9);
+    let on_waterline = |v: &[f64; 3]| v[2].abs() <= 1e-6 * scale;
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for v in full.vertices.iter().filter(|v| on_waterline(v)) {
+        for c in 0..2 {
+            lo[c] = lo[c].min(v[c]);
+            hi[c] = hi[c].max(v[c]);
+        }
+    }
+    let (l, b) = (hi[0] - lo[0], hi[1] - lo[1]);
+    let t = -full.vertices.iter().map(|v| v[2]).fold(f64::INFINITY, f64::min);
+    if !(l > 0.0 && b > 0.0 && t > 0.0 && g_m_s2 > 0.0) {
+        return None;
+    }
+    let k = std::f64::consts::PI * (1.0 / (l * l) + 1.0 / (b * b)).sqrt();
+    Some((g_m_s2 * k / (k * t).tanh()).sqrt())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -78,5 +114,26 @@ mod tests {
             lid.area_m2()
         );
         assert!(default_lid(&hull, 0.0).is_err());
+    }
+
+    #[test]
+    fn the_first_irregular_frequency_estimate_is_the_box_mode_and_below_the_cylinders() {
+        // the box: its own interior mode (1,1), ω² = gk coth kT
+        let b = box_barge(40.0, 10.0, 5.0, 8, 4, 2, true).expect("mesh");
+        let k = std::f64::consts::PI * (1.0_f64 / 1600.0 + 1.0 / 100.0).sqrt();
+        let exact = (9.81 * k / (k * 5.0).tanh()).sqrt();
+        let est = first_irregular_frequency_estimate_rad_s(&b, 9.81).expect("waterline");
+        assert!((est / exact - 1.0).abs() < 1e-12, "{est} vs {exact}");
+        // the vertical cylinder R = 1 m, T = 2 m: its first interior Dirichlet
+        // mode is J₀(kr) sinh k(z + T), k = j₀,₁/R = 2.404826 (Abramowitz &
+        // Stegun Table 9.5); the box 2R × 2R gives k = π/√2 R⁻¹: below it
+        let c = moorsim_mesh::generators::vertical_cylinder(1.0, 2.0, 32, 4, 8, false, true).expect("mesh");
+        let k = 2.404_825_557_695_773_f64;
+        let exact = (9.81 * k / (k * 2.0).tanh()).sqrt();
+        let est = first_irregular_frequency_estimate_rad_s(&c, 9.81).expect("waterline");
+        assert!(est < exact && est > 0.9 * exact, "{est} vs {exact}");
+        // a submerged body has none
+        let sphere = moorsim_mesh::generators::sphere(1.0, 3.0, 8, 4, true).expect("mesh");
+        assert_eq!(first_irregular_frequency_estimate_rad_s(&sphere, 9.81), None);
     }
 }

@@ -280,6 +280,18 @@ fn a_computed_wave_drift_damping_feeds_the_surge_analysis() {
     // the default basis flow, recorded in the summary (dd18c)
     let t = &lc["bem"]["wave_drift_damping"];
     assert_eq!(t["basis_flow"], "double_body", "{t}");
+    // the lid-less O(τ) solve's first irregular frequency: the interior mode
+    // (1,1) of the waterplane's box, 310 × 47.2 × 18.9 m (Table 2.1's hull)
+    // → ω² = gk coth kT, k = π√(1/L² + 1/B²): 0.879 rad/s; the coarse mesh's
+    // waterline vertices lie on the same offsets (1 %); 0.9, 1.0 and 1.1 rad/s
+    // lie above it and are named on stderr
+    let w_irr = common::num(&t["irregular_frequency_estimate_rad_s"]);
+    assert!((w_irr / 0.879 - 1.0).abs() < 0.01, "{w_irr}");
+    let err = common::text(&o);
+    assert!(
+        err.contains("first irregular frequency") && err.contains("ω = 0.9, 1, 1.1 rad/s"),
+        "{err}"
+    );
     assert!(t.get("free_surface_mesh").is_some(), "{t}");
     let w: Vec<f64> = db["omega_rad_s"]
         .as_array()

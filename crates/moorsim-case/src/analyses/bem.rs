@@ -656,6 +656,24 @@ fn compute(case: &Case, lc: &LoadCase, p: &Prepared) -> Result<(Value, HydroDb)>
     )?;
     // The solver declares the symmetry it used (moorsim-bem's `run`).
     let mut db = result.db.clone();
+    // the O(τ) solve has no lid: B₁ at and above the first irregular frequency
+    // may be an artefact (docs/theory/bem.md §7)
+    let irregular = moorsim_bem::lid::first_irregular_frequency_estimate_rad_s(&p.mesh, p.aspec.water.g_m_s2);
+    if let (Some(_), Some(w_irr)) = (p.drift_damping_speed_m_s, irregular) {
+        let above: Vec<String> = omega
+            .iter()
+            .filter(|&&w| w >= w_irr)
+            .map(|w| w.to_string())
+            .collect();
+        if !above.is_empty() {
+            eprintln!(
+                "note: the wave drift damping at ω = {} rad/s lies at or above the hull's first irregular frequency \
+                 ≈ {w_irr:.3} rad/s (the interior mode of its waterplane's box), where the low-speed solve has no lid: \
+                 B₁ there may be an artefact (docs/theory/bem.md §7)",
+                above.join(", ")
+            );
+        }
+    }
     if let Some(u) = p.drift_damping_speed_m_s {
         let added = moorsim_bem::forward_speed::add_wave_drift_damping(
             &mut db,
@@ -748,6 +766,8 @@ fn compute(case: &Case, lc: &LoadCase, p: &Prepared) -> Result<(Value, HydroDb)>
         entry.insert("method".into(), json!(t.method));
         entry.insert("velocity_dof".into(), json!(t.velocity_dof));
         entry.insert("speed_step_m_s".into(), json!(p.drift_damping_speed_m_s));
+        // below this, no irregular frequency of the lid-less O(τ) solve
+        entry.insert("irregular_frequency_estimate_rad_s".into(), json!(irregular));
         entry.insert("values".into(), json!(t.values));
         s.insert(name.into(), Value::Object(entry));
     }

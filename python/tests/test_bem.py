@@ -183,18 +183,17 @@ def test_wave_drift_damping_tables_in_the_dataset_and_back(small_hemisphere):
     # head and following seas of the fore-aft symmetric hemisphere give the
     # same B1 (an exact mirror of the problem: rounding); both slow velocities;
     # the dataset's variables carry the method and survive the round trip
-    ds = moorsim.bem.solve(small_hemisphere, [3.0], [180.0, 0.0], mass=hemisphere_mass(),
-                           drift_damping_speed_m_s=0.05, drift_damping_velocity_dofs=["surge", "sway"])
+    db = moorsim.bem.solve_hydrodb(small_hemisphere, [3.0], [180.0, 0.0], mass=hemisphere_mass(),
+                                   drift_damping_speed_m_s=0.05, drift_damping_velocity_dofs=["surge", "sway"])
+    ds = db.to_dataset()
     b1 = ds["wave_drift_damping"]
     assert b1.dims == ("omega", "wave_direction", "influenced_dof")
     assert b1.attrs["method"] == "panel_low_speed_double_body"
     assert ds["wave_drift_damping_sway"].attrs["velocity_dof"] == 1
     head, following = (float(b1.sel(influenced_dof="Surge").isel(omega=0, wave_direction=i)) for i in (0, 1))
     assert head == pytest.approx(following, rel=1e-9)
-    back = moorsim.HydroDb.from_dataset(ds)
-    assert back == moorsim.bem.solve_hydrodb(small_hemisphere, [3.0], [180.0, 0.0], mass=hemisphere_mass(),
-                                             drift_damping_speed_m_s=0.05,
-                                             drift_damping_velocity_dofs=["surge", "sway"])
+    assert [t["velocity_dof"] for t in db.wave_drift_damping] == [0, 1]
+    assert moorsim.HydroDb.from_dataset(ds) == db
 
 
 def test_wave_drift_damping_bad_inputs_name_the_argument(small_hemisphere):

@@ -105,13 +105,19 @@ fn sway_on_turned(
         speed_m_s,
         flow,
     )?;
-    Ok(WaveDriftDamping {
+    Ok(turned_back(d, heading_deg))
+}
+
+/// The derivatives `d` of the turned problem in the body's axes, at the
+/// body's heading `heading_deg` (the turned problem's + 90°).
+fn turned_back(d: WaveDriftDamping, heading_deg: f64) -> WaveDriftDamping {
+    WaveDriftDamping {
         heading_deg,
         drift_minus: turn_back6(d.drift_minus),
         drift_plus: turn_back6(d.drift_plus),
         b1: turn_back6(d.b1),
         ..d
-    })
+    }
 }
 
 /// D_k2 (k = 1, 2: the x, y forces; the others NaN) of one heading and
@@ -130,13 +136,7 @@ pub fn sway_wave_drift_damping_far(
 ) -> Result<WaveDriftDamping> {
     let (b, s) = turned_problem(body, spec);
     let d = wave_drift_damping_far(&b, &s, omega_rad_s, heading_deg - 90.0, speed_m_s, cs)?;
-    Ok(WaveDriftDamping {
-        heading_deg,
-        drift_minus: turn_back6(d.drift_minus),
-        drift_plus: turn_back6(d.drift_plus),
-        b1: turn_back6(d.b1),
-        ..d
-    })
+    Ok(turned_back(d, heading_deg))
 }
 
 /// The `HydroDb` table of D_k2 for a sway velocity (`velocity_dof` 1,

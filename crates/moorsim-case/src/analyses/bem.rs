@@ -450,6 +450,26 @@ fn basis_flow_summary(basis: BasisFlow) -> Map<String, Value> {
     m
 }
 
+/// A note on stderr naming the wave drift damping's frequencies at or above
+/// the hull's first irregular frequency `w_irr` (estimated,
+/// `lid::first_irregular_frequency_estimate_rad_s`): the O(τ) solve has no
+/// lid, so B₁ there may be an artefact (docs/theory/bem.md §7).
+fn note_irregular_frequencies(omega: &[f64], w_irr: f64) {
+    let above: Vec<String> = omega
+        .iter()
+        .filter(|&&w| w >= w_irr)
+        .map(|w| w.to_string())
+        .collect();
+    if !above.is_empty() {
+        eprintln!(
+            "note: the wave drift damping at ω = {} rad/s lies at or above the hull's first irregular frequency \
+             ≈ {w_irr:.3} rad/s (the interior mode of its waterplane's box), where the low-speed solve has no lid: \
+             B₁ there may be an artefact (docs/theory/bem.md §7)",
+            above.join(", ")
+        );
+    }
+}
+
 /// `drift_damping_speed_m_s`, checked: positive, deep water, no lid.
 fn drift_damping_speed(
     case: &Case,
@@ -656,25 +676,11 @@ fn compute(case: &Case, lc: &LoadCase, p: &Prepared) -> Result<(Value, HydroDb)>
     )?;
     // The solver declares the symmetry it used (moorsim-bem's `run`).
     let mut db = result.db.clone();
-    // the O(τ) solve has no lid: B₁ at and above the first irregular frequency
-    // may be an artefact (docs/theory/bem.md §7)
     let irregular = moorsim_bem::lid::first_irregular_frequency_estimate_rad_s(&p.mesh, p.aspec.water.g_m_s2);
-    if let (Some(_), Some(w_irr)) = (p.drift_damping_speed_m_s, irregular) {
-        let above: Vec<String> = omega
-            .iter()
-            .filter(|&&w| w >= w_irr)
-            .map(|w| w.to_string())
-            .collect();
-        if !above.is_empty() {
-            eprintln!(
-                "note: the wave drift damping at ω = {} rad/s lies at or above the hull's first irregular frequency \
-                 ≈ {w_irr:.3} rad/s (the interior mode of its waterplane's box), where the low-speed solve has no lid: \
-                 B₁ there may be an artefact (docs/theory/bem.md §7)",
-                above.join(", ")
-            );
-        }
-    }
     if let Some(u) = p.drift_damping_speed_m_s {
+        if let Some(w_irr) = irregular {
+            note_irregular_frequencies(omega, w_irr);
+        }
         let added = moorsim_bem::forward_speed::add_wave_drift_damping(
             &mut db,
             &body,
